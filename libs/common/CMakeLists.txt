@@ -1,0 +1,7 @@
+add_library(evogait_common
+  src/error.cpp
+  src/json_fields.cpp
+)
+target_include_directories(evogait_common PUBLIC include)
+target_link_libraries(evogait_common PUBLIC nlohmann_json::nlohmann_json)
+evogait_target_defaults(evogait_common)

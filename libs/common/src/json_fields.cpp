@@ -1,0 +1,86 @@
+#include "evogait/common/json_fields.h"
+
+#include <cmath>
+#include <limits>
+
+#include "evogait/common/error.h"
+
+namespace evogait {
+
+std::string JoinPath(std::string_view parent, std::string_view key) {
+  if (parent.empty()) return std::string(key);
+  return std::string(parent) + "." + std::string(key);
+}
+
+void RequireObjectWithKeys(const nlohmann::json& j, std::string_view path,
+                           std::initializer_list<std::string_view> allowed) {
+  if (!j.is_object()) {
+    ThrowInvalid((path.empty() ? std::string("document") : std::string(path)) +
+                 ": expected a JSON object");
+  }
+  for (const auto& item : j.items()) {
+    bool known = false;
+    for (std::string_view a : allowed) known = known || item.key() == a;
+    if (!known) ThrowInvalid(JoinPath(path, item.key()) + ": unknown field");
+  }
+}
+
+double ReadNumber(const nlohmann::json& j, std::string_view key, std::string_view path) {
+  const std::string name = JoinPath(path, key);
+  auto it = j.find(std::string(key));
+  if (it == j.end()) ThrowInvalid(name + ": missing field");
+  if (!it->is_number()) ThrowInvalid(name + ": expected a number");
+  double v = it->get<double>();
+  if (!std::isfinite(v)) ThrowInvalid(name + ": expected a finite number");
+  return v;
+}
+
+void ReadOptionalNumber(const nlohmann::json& j, std::string_view key, std::string_view path,
+                        double& out) {
+  if (j.contains(std::string(key))) out = ReadNumber(j, key, path);
+}
+
+void ReadOptionalInt(const nlohmann::json& j, std::string_view key, std::string_view path,
+                     long long& out) {
+  auto it = j.find(std::string(key));
+  if (it == j.end()) return;
+  const std::string name = JoinPath(path, key);
+  if (it->is_number_integer()) {
+    out = it->get<long long>();
+    return;
+  }
+  if (it->is_number_float()) {
+    double v = it->get<double>();
+    if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9.0e15) {
+      out = static_cast<long long>(v);
+      return;
+    }
+  }
+  ThrowInvalid(name + ": expected an integer");
+}
+
+void ReadOptionalBool(const nlohmann::json& j, std::string_view key, std::string_view path,
+                      bool& out) {
+  auto it = j.find(std::string(key));
+  if (it == j.end()) return;
+  if (!it->is_boolean()) ThrowInvalid(JoinPath(path, key) + ": expected true or false");
+  out = it->get<bool>();
+}
+
+void ReadOptionalString(const nlohmann::json& j, std::string_view key, std::string_view path,
+                        std::string& out) {
+  auto it = j.find(std::string(key));
+  if (it == j.end()) return;
+  if (!it->is_string()) ThrowInvalid(JoinPath(path, key) + ": expected a string");
+  out = it->get<std::string>();
+}
+
+nlohmann::json ParseJson(std::string_view text, std::string_view what) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    ThrowInvalid(std::string(what) + ": malformed JSON (" + e.what() + ")");
+  }
+}
+
+}  // namespace evogait

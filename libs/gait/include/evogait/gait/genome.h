@@ -1,0 +1,71 @@
+// The walking-gait genome: the ten parameters of Table I of Pérez, Rivas and Cañas,
+// "Evolutionary learning of walking gaits for Nao humanoid robot using the Gazebo simulator".
+//
+// Units are in the names: degrees for amplitudes and offsets, radians for phases, hertz for the
+// common frequency, and a percentage (0-100) for the swing amplitude. How the genes become joint
+// angles is in cpg.h and docs/gait-model.md.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+namespace evogait::gait {
+
+inline constexpr std::size_t kGeneCount = 10;
+
+// Genes in Table I order. Values are full double precision: trials are chaotic, and a genome
+// rounded to six digits is a different gait.
+struct Genome {
+  double frequency_hz = 1.0;
+  double hip_pitch_amplitude_deg = 0.0;
+  double hip_pitch_offset_deg = -20.0;
+  double knee_pitch_amplitude_deg = 0.0;
+  double knee_pitch_phase_rad = 0.0;
+  double knee_pitch_offset_deg = 40.0;
+  double ankle_pitch_amplitude_deg = 0.0;
+  double ankle_pitch_phase_rad = 0.0;
+  double ankle_pitch_offset_deg = -20.0;
+  double swing_amplitude = 0.0;
+
+  bool operator==(const Genome&) const = default;
+};
+
+// The range and discretisation of one gene.
+struct GeneSpec {
+  std::string_view key;  // JSON key, e.g. "hip_pitch_amplitude_deg"
+  double min;
+  double max;
+  int levels;     // number of discrete values of the paper's grid
+  bool periodic;  // a phase: max is the same angle as min, so the grid excludes it
+  // The k-th grid value, k in [0, levels). Non-periodic genes include both ends:
+  // min + k (max - min) / (levels - 1); periodic genes exclude max: min + k (max - min) / levels.
+  double Level(int k) const;
+  // Index of the grid value nearest to v (v is clamped to [min, max] first).
+  int NearestLevel(double v) const;
+};
+
+// Table I, in Genome field order. The frequency is free in the paper; our range is
+// 0.1-2.5 Hz in 0.1 Hz steps (their grid used steps of 0.1 Hz).
+const std::array<GeneSpec, kGeneCount>& GeneSpecs();
+
+std::array<double, kGeneCount> ToVector(const Genome& g);
+Genome FromVector(const std::array<double, kGeneCount>& v);
+
+// Throws Error(kInvalidArgument) naming the first gene that is not finite or out of range.
+void Validate(const Genome& g);
+
+// Strict JSON form: an object with exactly the ten keys above (all required, numbers only).
+// FromJson validates; ToJson writes full double precision.
+Genome GenomeFromJson(const nlohmann::json& j, std::string_view path = "");
+nlohmann::json ToJson(const Genome& g);
+
+// Snaps every gene to its nearest grid level.
+Genome SnapToLevels(const Genome& g);
+
+// log2 of the number of grid points of the nine genes other than the frequency (the paper's
+// "2^51 possible walking gaits" fixes the frequency).
+double Log2GridSizeWithoutFrequency();
+
+}  // namespace evogait::gait

@@ -1,0 +1,66 @@
+// The paper's quality indicators of a trial, computed from samples of the torso's pose taken
+// at the control rate during the gait phase. Pure maths, no physics: tests feed it synthetic
+// trajectories.
+//
+// With (x0, y0) the torso's ground position at gait start, x the walking direction (the robot
+// starts facing +x) and T the gait time actually run (up to the fall, if any):
+//   distance_m              = x(T) - x0                       (negative when walking backwards)
+//   speed_mps               = distance_m / T
+//   lateral_deviation_m     = |y(T) - y0|                     (lineality)
+//   accumulated_deviation_m = (1/T) * integral_0^T |y(t) - y0| dt   (stability: the deviation
+//                             accumulated along the walk, normalised by the time so it stays in
+//                             metres and comparable between trial lengths; trapezoidal rule)
+//   fell / fall_time_s      = first sample with torso height < h_min or tilt > tilt_max
+#pragma once
+
+#include <vector>
+
+namespace evogait::sim {
+
+struct TorsoSample {
+  double t_s;       // gait time
+  double x_m, y_m;  // ground position of the torso frame
+  double z_m;       // height of the torso frame
+  double tilt_rad;  // angle between the torso's z axis and the world's vertical
+};
+
+struct FallLimits {
+  double min_torso_height_m;
+  double max_tilt_rad;
+};
+
+struct Indicators {
+  double distance_m = 0.0;
+  double speed_mps = 0.0;
+  double lateral_deviation_m = 0.0;
+  double accumulated_deviation_m = 0.0;
+  bool fell = false;
+  double fall_time_s = -1.0;  // gait time of the fall, -1 if none
+  double gait_time_s = 0.0;
+  double max_tilt_deg = 0.0;
+  double min_torso_height_m = 0.0;
+};
+
+// Incremental form used inside trials (no trajectory kept in memory).
+class IndicatorAccumulator {
+ public:
+  explicit IndicatorAccumulator(FallLimits limits) : limits_(limits) {}
+  // Adds the next sample (t_s increasing); returns true once the robot has fallen.
+  bool Add(const TorsoSample& s);
+  bool fallen() const { return fell_; }
+  Indicators Finish() const;
+
+ private:
+  FallLimits limits_;
+  bool started_ = false;
+  bool fell_ = false;
+  TorsoSample first_{}, last_{};
+  double integral_m_s_ = 0.0;
+  double fall_time_s_ = -1.0;
+  double max_tilt_rad_ = 0.0;
+  double min_height_m_ = 0.0;
+};
+
+Indicators ComputeIndicators(const std::vector<TorsoSample>& samples, FallLimits limits);
+
+}  // namespace evogait::sim

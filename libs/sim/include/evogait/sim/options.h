@@ -1,0 +1,72 @@
+// Configuration of the physics, the servos and a trial: plain structs with defaults, one
+// validation function each, a strict JSON form. Every default is chosen and explained in
+// docs/simulator.md.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+namespace evogait::sim {
+
+struct PhysicsOptions {
+  double time_step_s = 0.002;       // fixed physics step
+  int solver_iterations = 10;       // sequential-impulse iterations per step
+  double foot_friction = 0.8;       // Coulomb coefficient sole-ground
+  double body_friction = 0.5;       // other robot parts against the ground
+  double gravity_mps2 = 9.81;
+};
+
+// Joint servos like the Nao's: a position target held between control ticks, and inside every
+// physics step a velocity command gain * (target - angle), capped at the joint's velocity limit,
+// realised by a motor constraint whose torque is capped at the joint's effort limit.
+struct ServoOptions {
+  double control_rate_hz = 100.0;   // how often targets are updated (the Nao's DCM runs 100 Hz)
+  double position_gain_per_s = 50.0;
+  double effort_scale = 1.0;        // multiplies every joint's effort limit
+};
+
+enum class FitnessPreset {
+  kPaper,     // speed combined with lineality and stability by weights; fallen -> 0
+  kOriginal,  // the original authors' formula: sqrt(d^3/t) * sqrt(1/deviation) * directionality
+};
+
+struct FitnessOptions {
+  FitnessPreset preset = FitnessPreset::kPaper;
+  // kPaper: fitness = w_speed * max(speed, 0) / (1 + w_lineality * lateral + w_stability * accumulated)
+  double speed_weight = 1.0;           // per m/s
+  double lineality_weight = 2.0;       // per m of final lateral deviation
+  double stability_weight = 2.0;       // per m of mean lateral deviation
+};
+
+struct TrialOptions {
+  double duration_s = 10.0;           // gait time, after the settle phase
+  double settle_s = 1.0;              // standing in the neutral posture before the gait starts
+  double blend_s = 1.0;               // gait time over which targets blend from neutral to the gait
+  double fall_torso_height_m = 0.20;  // fallen when the torso frame drops below this height...
+  double fall_tilt_deg = 50.0;        // ...or the torso's z axis tilts further than this from vertical
+  double record_rate_hz = 50.0;       // trajectory sample rate when recording
+  double start_noise_deg = 0.0;       // uniform noise on the neutral posture, drawn from `seed`
+  std::uint64_t seed = 0;
+  PhysicsOptions physics;
+  ServoOptions servo;
+  FitnessOptions fitness;
+};
+
+// Throw Error(kInvalidArgument) naming the first bad field.
+void Validate(const TrialOptions& o);
+
+std::string_view ToString(FitnessPreset p);
+FitnessPreset FitnessPresetFromString(std::string_view s, std::string_view path);
+
+// Strict JSON: every key optional (defaults above), unknown keys rejected. Nested objects:
+// "physics", "servo", "fitness". FromJson validates.
+TrialOptions TrialOptionsFromJson(const nlohmann::json& j, std::string_view path = "",
+                                  TrialOptions defaults = {});
+nlohmann::json ToJson(const TrialOptions& o);
+FitnessOptions FitnessOptionsFromJson(const nlohmann::json& j, std::string_view path,
+                                      FitnessOptions defaults = {});
+nlohmann::json ToJson(const FitnessOptions& o);
+
+}  // namespace evogait::sim

@@ -1,0 +1,67 @@
+// The simulated Nao: the URDF robot reduced to what a walking trial moves. Immutable and shared
+// (std::shared_ptr<const SimModel>) by every trial on every thread.
+//
+// The ten leg joints the CPG drives (hip roll, hip pitch, knee, ankle pitch, ankle roll per leg)
+// are actuated. Everything the trial holds still is welded with exact mass properties: the hip
+// yaw-pitch motor at 0 (the paper holds hip yaw at 0), the head straight, and the arms hanging
+// by the sides (see kHeldArmPosture). The base body is the torso with head, arms and pelvises.
+#pragma once
+
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "evogait/gait/cpg.h"
+#include "evogait/robot/body_tree.h"
+#include "evogait/robot/robot_model.h"
+
+namespace evogait::sim {
+
+struct ActuatorLimits {
+  double lower_rad, upper_rad;
+  double velocity_rad_per_s;
+  double effort_n_m;
+};
+
+struct Sole {
+  int body = -1;                                            // foot body
+  Eigen::Isometry3d box_pose = Eigen::Isometry3d::Identity();  // sole box in the foot body frame
+  Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();
+  // The four bottom corners of the sole in the foot body frame.
+  std::array<Eigen::Vector3d, 4> Corners() const;
+};
+
+class SimModel {
+ public:
+  // Builds from URDF text of a Nao H25 (throws Error on malformed input or missing joints).
+  static std::shared_ptr<const SimModel> FromUrdf(std::string_view urdf_xml);
+  // Reads and builds models/nao/nao_h25_v5.urdf or `path`.
+  static std::shared_ptr<const SimModel> LoadFile(const std::string& path);
+  static std::string DefaultUrdfPath();
+
+  const robot::RobotModel& robot() const { return robot_; }
+  const robot::BodyTree& tree() const { return tree_; }
+  const std::map<std::string, double>& held_angles_rad() const { return held_; }
+  // Body index driven by each LegJoint, -1 for the held hip yaw-pitch joints.
+  const std::array<int, gait::kLegJointCount>& body_of_leg_joint() const { return leg_body_; }
+  // Limits of the joint into each body (index = body; unused for the base).
+  const std::vector<ActuatorLimits>& limits() const { return limits_; }
+  const Sole& left_sole() const { return left_sole_; }
+  const Sole& right_sole() const { return right_sole_; }
+
+ private:
+  robot::RobotModel robot_;
+  robot::BodyTree tree_;
+  std::map<std::string, double> held_;
+  std::array<int, gait::kLegJointCount> leg_body_{};
+  std::vector<ActuatorLimits> limits_;
+  Sole left_sole_, right_sole_;
+};
+
+// Arms down by the sides, elbows slightly bent (rad).
+const std::map<std::string, double>& HeldArmPosture();
+
+}  // namespace evogait::sim

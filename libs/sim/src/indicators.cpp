@@ -1,0 +1,56 @@
+#include "evogait/sim/indicators.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace evogait::sim {
+
+bool IndicatorAccumulator::Add(const TorsoSample& s) {
+  if (fell_) return true;
+  if (!started_) {
+    started_ = true;
+    first_ = s;
+    last_ = s;
+    min_height_m_ = s.z_m;
+  } else {
+    const double a = std::fabs(last_.y_m - first_.y_m);
+    const double b = std::fabs(s.y_m - first_.y_m);
+    integral_m_s_ += 0.5 * (a + b) * (s.t_s - last_.t_s);
+    last_ = s;
+  }
+  max_tilt_rad_ = std::max(max_tilt_rad_, s.tilt_rad);
+  min_height_m_ = std::min(min_height_m_, s.z_m);
+  if (s.z_m < limits_.min_torso_height_m || s.tilt_rad > limits_.max_tilt_rad) {
+    fell_ = true;
+    fall_time_s_ = s.t_s;
+  }
+  return fell_;
+}
+
+Indicators IndicatorAccumulator::Finish() const {
+  Indicators out;
+  if (!started_) return out;
+  out.gait_time_s = last_.t_s - first_.t_s;
+  out.distance_m = last_.x_m - first_.x_m;
+  out.lateral_deviation_m = std::fabs(last_.y_m - first_.y_m);
+  if (out.gait_time_s > 0.0) {
+    out.speed_mps = out.distance_m / out.gait_time_s;
+    out.accumulated_deviation_m = integral_m_s_ / out.gait_time_s;
+  }
+  out.fell = fell_;
+  out.fall_time_s = fall_time_s_;
+  out.max_tilt_deg = max_tilt_rad_ * 180.0 / std::numbers::pi;
+  out.min_torso_height_m = min_height_m_;
+  return out;
+}
+
+Indicators ComputeIndicators(const std::vector<TorsoSample>& samples, FallLimits limits) {
+  IndicatorAccumulator acc(limits);
+  for (const auto& s : samples) {
+    if (acc.Add(s)) break;
+  }
+  return acc.Finish();
+}
+
+}  // namespace evogait::sim

@@ -1,0 +1,296 @@
+#include "evogait/sim/physics_world.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <Eigen/Eigenvalues>
+#include <btBulletDynamicsCommon.h>
+
+namespace evogait::sim {
+namespace {
+
+constexpr int kGroundGroup = 1;
+constexpr int kRobotGroup = 2;
+
+btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
+btQuaternion ToBt(const Eigen::Matrix3d& r) {
+  Eigen::Quaterniond q(r);
+  return btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w()));
+}
+btTransform ToBt(const Eigen::Isometry3d& t) {
+  return btTransform(ToBt(Eigen::Matrix3d(t.linear())), ToBt(Eigen::Vector3d(t.translation())));
+}
+Eigen::Vector3d ToEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Quaterniond ToEigen(const btQuaternion& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+
+// The principal frame of a body's inertia: rotation R (columns = principal axes, right-handed)
+// and the diagonal inertia in it. Bullet multibody links take a diagonal inertia in the link's
+// own (centre-of-mass) frame, so every body is simulated in its principal frame.
+struct Principal {
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d diagonal;
+};
+Principal PrincipalFrame(const Eigen::Matrix3d& inertia) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(inertia);
+  Principal p{es.eigenvectors(), es.eigenvalues()};
+  if (p.rotation.determinant() < 0) p.rotation.col(2) *= -1.0;
+  return p;
+}
+
+}  // namespace
+
+double ClipToLimits(double target_rad, const ActuatorLimits& limits) {
+  return std::clamp(target_rad, limits.lower_rad, limits.upper_rad);
+}
+
+double ServoVelocityCommand(double target_rad, double angle_rad, double gain_per_s,
+                            const ActuatorLimits& limits) {
+  const double v = gain_per_s * (target_rad - angle_rad);
+  return std::clamp(v, -limits.velocity_rad_per_s, limits.velocity_rad_per_s);
+}
+
+struct PhysicsWorld::Impl {
+  const SimModel& model;
+  PhysicsOptions physics;
+  ServoOptions servo;
+  // Bullet objects, declared in construction order (destroyed in reverse).
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  std::unique_ptr<btBoxShape> ground_shape;
+  std::unique_ptr<btRigidBody> ground;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btCompoundShape>> compounds;
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // index = body - 1
+  std::vector<Eigen::Isometry3d> com_in_body;  // principal COM frame in each body's frame
+  std::vector<double> targets;                 // index = body
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+
+  Impl(const SimModel& m, const PhysicsOptions& p, const ServoOptions& s)
+      : model(m), physics(p), servo(s) {}
+
+  ~Impl() {
+    for (auto& motor : motors) world.removeMultiBodyConstraint(motor.get());
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    if (body) world.removeMultiBody(body.get());
+    if (ground) world.removeRigidBody(ground.get());
+  }
+
+  void Build();
+  btCompoundShape* MakeShape(const robot::Body& b, const Eigen::Isometry3d& com);
+  void SyncTransforms() {
+    body->forwardKinematics(scratch_q, scratch_m);
+    body->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+  }
+};
+
+btCompoundShape* PhysicsWorld::Impl::MakeShape(const robot::Body& b, const Eigen::Isometry3d& com) {
+  if (b.collisions.empty()) return nullptr;
+  auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(b.collisions.size()));
+  for (const auto& c : b.collisions) {
+    std::unique_ptr<btCollisionShape> shape;
+    switch (c.type) {
+      case robot::ShapeType::kBox:
+        shape = std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(c.box_size_m / 2.0)));
+        break;
+      case robot::ShapeType::kSphere:
+        shape = std::make_unique<btSphereShape>(btScalar(c.radius_m));
+        break;
+      case robot::ShapeType::kCylinder:
+        shape = std::make_unique<btCylinderShapeZ>(
+            btVector3(btScalar(c.radius_m), btScalar(c.radius_m), btScalar(c.length_m / 2.0)));
+        break;
+    }
+    compound->addChildShape(ToBt(com.inverse() * c.pose), shape.get());
+    shapes.push_back(std::move(shape));
+  }
+  compounds.push_back(std::move(compound));
+  return compounds.back().get();
+}
+
+void PhysicsWorld::Impl::Build() {
+  world.setGravity(btVector3(0, 0, btScalar(-physics.gravity_mps2)));
+  auto& info = world.getSolverInfo();
+  info.m_numIterations = physics.solver_iterations;
+  // Without two friction directions, friction on flat ground acts along one world axis only.
+  info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+
+  // Ground: a large static box whose top face is z = 0 (box-box contacts give several points).
+  ground_shape = std::make_unique<btBoxShape>(btVector3(50, 50, 0.5));
+  btRigidBody::btRigidBodyConstructionInfo gi(0, nullptr, ground_shape.get());
+  gi.m_startWorldTransform.setIdentity();
+  gi.m_startWorldTransform.setOrigin(btVector3(0, 0, -0.5));
+  gi.m_friction = 1.0;  // Bullet multiplies the two frictions: the robot side sets the value
+  gi.m_restitution = 0.0;
+  ground = std::make_unique<btRigidBody>(gi);
+  world.addRigidBody(ground.get(), kGroundGroup, kRobotGroup);
+
+  const auto& bodies = model.tree().bodies;
+  const int links = static_cast<int>(bodies.size()) - 1;
+  com_in_body.resize(bodies.size());
+  std::vector<Principal> principal(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    principal[i] = PrincipalFrame(bodies[i].inertial.inertia_about_com_kg_m2);
+    com_in_body[i].setIdentity();
+    com_in_body[i].linear() = principal[i].rotation;
+    com_in_body[i].translation() = bodies[i].inertial.com_m;
+  }
+  body = std::make_unique<btMultiBody>(links, btScalar(bodies[0].inertial.mass_kg),
+                                       ToBt(principal[0].diagonal), false, false);
+  for (int i = 1; i <= links; ++i) {
+    const auto& b = bodies[static_cast<std::size_t>(i)];
+    const auto p = static_cast<std::size_t>(b.parent);
+    const Eigen::Isometry3d& parent_com = com_in_body[p];
+    const Eigen::Isometry3d& this_com = com_in_body[static_cast<std::size_t>(i)];
+    // This body's COM frame expressed in the parent's COM frame at q = 0.
+    const Eigen::Isometry3d parent_com_to_this_com = parent_com.inverse() * b.joint_in_parent * this_com;
+    const Eigen::Vector3d pivot_in_parent_com = parent_com.inverse() * b.joint_in_parent.translation();
+    const Eigen::Vector3d pivot_to_com_in_this = this_com.linear().transpose() * this_com.translation();
+    const Eigen::Vector3d axis_in_this = this_com.linear().transpose() * b.axis;
+    body->setupRevolute(i - 1, btScalar(b.inertial.mass_kg), ToBt(principal[static_cast<std::size_t>(i)].diagonal),
+                        b.parent - 1, ToBt(Eigen::Matrix3d(parent_com_to_this_com.linear().transpose())),
+                        ToBt(axis_in_this), ToBt(pivot_in_parent_com), ToBt(pivot_to_com_in_this), true);
+  }
+  body->finalizeMultiDof();
+  body->setLinearDamping(0);
+  body->setAngularDamping(0);
+  body->setHasSelfCollision(false);
+  body->setCanSleep(false);
+  world.addMultiBody(body.get());
+
+  for (int i = 0; i <= links; ++i) {
+    const auto& b = bodies[static_cast<std::size_t>(i)];
+    btCompoundShape* shape = MakeShape(b, com_in_body[static_cast<std::size_t>(i)]);
+    if (!shape) continue;
+    auto col = std::make_unique<btMultiBodyLinkCollider>(body.get(), i - 1);
+    col->setCollisionShape(shape);
+    const bool foot = i == model.left_sole().body || i == model.right_sole().body;
+    col->setFriction(btScalar(foot ? physics.foot_friction : physics.body_friction));
+    col->setRestitution(0);
+    world.addCollisionObject(col.get(), kRobotGroup, kGroundGroup);
+    if (i == 0) {
+      body->setBaseCollider(col.get());
+    } else {
+      body->getLink(i - 1).m_collider = col.get();
+    }
+    colliders.push_back(std::move(col));
+  }
+
+  targets.assign(bodies.size(), 0.0);
+  motors.resize(static_cast<std::size_t>(links));
+  for (int i = 1; i <= links; ++i) {
+    const auto& lim = model.limits()[static_cast<std::size_t>(i)];
+    const double max_impulse = lim.effort_n_m * servo.effort_scale * physics.time_step_s;
+    auto motor = std::make_unique<btMultiBodyJointMotor>(body.get(), i - 1, btScalar(0), btScalar(max_impulse));
+    world.addMultiBodyConstraint(motor.get());
+    motors[static_cast<std::size_t>(i - 1)] = std::move(motor);
+  }
+}
+
+PhysicsWorld::PhysicsWorld(const SimModel& model, const PhysicsOptions& physics,
+                           const ServoOptions& servo)
+    : impl_(std::make_unique<Impl>(model, physics, servo)) {
+  impl_->Build();
+}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+void PhysicsWorld::Place(const gait::LegTargets& posture_rad) {
+  auto& im = *impl_;
+  const auto& bodies = im.model.tree().bodies;
+  std::vector<double> q(bodies.size(), 0.0);
+  for (std::size_t j = 0; j < gait::kLegJointCount; ++j) {
+    const int b = im.model.body_of_leg_joint()[j];
+    if (b > 0) q[static_cast<std::size_t>(b)] = ClipToLimits(posture_rad[j], im.model.limits()[static_cast<std::size_t>(b)]);
+  }
+  // Height: forward kinematics with the torso at the origin, then lift so the lowest sole
+  // corner is on the ground (computed from the corners, not from bounding boxes).
+  const auto poses = robot::ForwardKinematics(im.model.tree(), Eigen::Isometry3d::Identity(), q);
+  double lowest = 1e9;
+  for (const Sole* s : {&im.model.left_sole(), &im.model.right_sole()}) {
+    for (const auto& c : s->Corners()) lowest = std::min(lowest, (poses[static_cast<std::size_t>(s->body)] * c).z());
+  }
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation().z() = -lowest;
+  const Eigen::Isometry3d base_com = base * im.com_in_body[0];
+  im.body->setBasePos(ToBt(Eigen::Vector3d(base_com.translation())));
+  im.body->setWorldToBaseRot(ToBt(Eigen::Matrix3d(base_com.linear().transpose())));
+  im.body->setBaseVel(btVector3(0, 0, 0));
+  im.body->setBaseOmega(btVector3(0, 0, 0));
+  for (std::size_t i = 1; i < bodies.size(); ++i) {
+    im.body->setJointPos(static_cast<int>(i) - 1, btScalar(q[i]));
+    im.body->setJointVel(static_cast<int>(i) - 1, 0);
+    im.targets[i] = q[i];
+  }
+  im.SyncTransforms();
+}
+
+void PhysicsWorld::SetTargets(const gait::LegTargets& targets_rad) {
+  auto& im = *impl_;
+  for (std::size_t j = 0; j < gait::kLegJointCount; ++j) {
+    const int b = im.model.body_of_leg_joint()[j];
+    if (b > 0) im.targets[static_cast<std::size_t>(b)] = ClipToLimits(targets_rad[j], im.model.limits()[static_cast<std::size_t>(b)]);
+  }
+}
+
+void PhysicsWorld::Step() {
+  auto& im = *impl_;
+  for (std::size_t i = 0; i < im.motors.size(); ++i) {
+    const std::size_t b = i + 1;
+    const double q = im.body->getJointPos(static_cast<int>(i));
+    const double v = ServoVelocityCommand(im.targets[b], q, im.servo.position_gain_per_s, im.model.limits()[b]);
+    im.motors[i]->setVelocityTarget(btScalar(v), 1);
+  }
+  im.world.stepSimulation(btScalar(im.physics.time_step_s), 0, btScalar(im.physics.time_step_s));
+  time_s_ += im.physics.time_step_s;
+}
+
+Eigen::Isometry3d PhysicsWorld::TorsoPose() const {
+  const auto& im = *impl_;
+  Eigen::Isometry3d com = Eigen::Isometry3d::Identity();
+  com.translation() = ToEigen(im.body->getBasePos());
+  com.linear() = ToEigen(im.body->getWorldToBaseRot()).toRotationMatrix().transpose();
+  return com * im.com_in_body[0].inverse();
+}
+
+TorsoSample PhysicsWorld::Torso(double gait_time_s) const {
+  const Eigen::Isometry3d t = TorsoPose();
+  const double cos_tilt = std::clamp(t.linear()(2, 2), -1.0, 1.0);
+  return {gait_time_s, t.translation().x(), t.translation().y(), t.translation().z(), std::acos(cos_tilt)};
+}
+
+gait::LegTargets PhysicsWorld::JointAngles() const {
+  const auto& im = *impl_;
+  gait::LegTargets q{};
+  for (std::size_t j = 0; j < gait::kLegJointCount; ++j) {
+    const int b = im.model.body_of_leg_joint()[j];
+    q[j] = b > 0 ? double(im.body->getJointPos(b - 1)) : 0.0;
+  }
+  return q;
+}
+
+double PhysicsWorld::LowestSoleCornerZ() const {
+  const auto& im = *impl_;
+  double lowest = 1e9;
+  for (const Sole* s : {&im.model.left_sole(), &im.model.right_sole()}) {
+    const int link = s->body - 1;
+    const btTransform& com = im.body->getLink(link).m_cachedWorldTransform;
+    for (const auto& c : s->Corners()) {
+      const Eigen::Vector3d in_com = im.com_in_body[static_cast<std::size_t>(s->body)].inverse() * c;
+      lowest = std::min(lowest, double((com * ToBt(in_com)).z()));
+    }
+  }
+  return lowest;
+}
+
+}  // namespace evogait::sim

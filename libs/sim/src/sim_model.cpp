@@ -1,0 +1,86 @@
+#include "evogait/sim/sim_model.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "evogait/common/error.h"
+
+namespace evogait::sim {
+
+const std::map<std::string, double>& HeldArmPosture() {
+  static const std::map<std::string, double> posture = {
+      {"LShoulderPitch", 1.45}, {"RShoulderPitch", 1.45}, {"LShoulderRoll", 0.15},
+      {"RShoulderRoll", -0.15}, {"LElbowYaw", -1.2},      {"RElbowYaw", 1.2},
+      {"LElbowRoll", -0.5},     {"RElbowRoll", 0.5},      {"LWristYaw", 0.0},
+      {"RWristYaw", 0.0},       {"HeadYaw", 0.0},         {"HeadPitch", 0.0},
+      {"LHipYawPitch", 0.0},    {"RHipYawPitch", 0.0},
+  };
+  return posture;
+}
+
+std::array<Eigen::Vector3d, 4> Sole::Corners() const {
+  const Eigen::Vector3d h = box_size_m / 2.0;
+  return {box_pose * Eigen::Vector3d(h.x(), h.y(), -h.z()),
+          box_pose * Eigen::Vector3d(h.x(), -h.y(), -h.z()),
+          box_pose * Eigen::Vector3d(-h.x(), h.y(), -h.z()),
+          box_pose * Eigen::Vector3d(-h.x(), -h.y(), -h.z())};
+}
+
+std::shared_ptr<const SimModel> SimModel::FromUrdf(std::string_view urdf_xml) {
+  auto m = std::make_shared<SimModel>();
+  m->robot_ = robot::RobotModel::FromUrdf(urdf_xml);
+  m->held_ = HeldArmPosture();
+  std::vector<std::string> actuated;
+  for (std::size_t i = 0; i < gait::kLegJointCount; ++i) {
+    const auto j = static_cast<gait::LegJoint>(i);
+    if (j == gait::LegJoint::kLHipYawPitch || j == gait::LegJoint::kRHipYawPitch) continue;
+    actuated.emplace_back(gait::LegJointName(j));
+  }
+  m->tree_ = robot::Reduce(m->robot_, actuated, m->held_);
+  m->limits_.assign(m->tree_.bodies.size(), ActuatorLimits{0, 0, 0, 0});
+  for (std::size_t b = 1; b < m->tree_.bodies.size(); ++b) {
+    const auto& j = m->robot_.joints()[static_cast<std::size_t>(m->tree_.bodies[b].joint)];
+    m->limits_[b] = {j.lower_rad, j.upper_rad, j.velocity_limit_rad_per_s, j.effort_limit_n_m};
+  }
+  for (std::size_t i = 0; i < gait::kLegJointCount; ++i) {
+    m->leg_body_[i] = -1;
+    const auto j = static_cast<gait::LegJoint>(i);
+    if (j == gait::LegJoint::kLHipYawPitch || j == gait::LegJoint::kRHipYawPitch) continue;
+    const auto& joint = m->robot_.JointNamed(gait::LegJointName(j));
+    const auto& child = m->robot_.links()[static_cast<std::size_t>(joint.child_link)].name;
+    m->leg_body_[i] = m->tree_.FindBody(child);
+  }
+  auto sole = [&](const std::string& foot_link) {
+    Sole s;
+    s.body = m->tree_.BodyOfLink(foot_link);
+    if (s.body < 0) ThrowInvalid("urdf: no foot link " + foot_link);
+    const auto& body = m->tree_.bodies[static_cast<std::size_t>(s.body)];
+    for (std::size_t k = 0; k < body.collisions.size(); ++k) {
+      if (body.collision_links[k] == foot_link && body.collisions[k].type == robot::ShapeType::kBox) {
+        s.box_pose = body.collisions[k].pose;
+        s.box_size_m = body.collisions[k].box_size_m;
+        return s;
+      }
+    }
+    ThrowInvalid("urdf: foot link " + foot_link + " needs a box collision for its sole");
+  };
+  m->left_sole_ = sole("l_ankle");
+  m->right_sole_ = sole("r_ankle");
+  return m;
+}
+
+std::string SimModel::DefaultUrdfPath() {
+  if (const char* env = std::getenv("EVOGAIT_MODEL")) return env;
+  return std::string(EVOGAIT_MODELS_DIR) + "/nao/nao_h25_v5.urdf";
+}
+
+std::shared_ptr<const SimModel> SimModel::LoadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(ErrorCode::kNotFound, "robot model " + path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return FromUrdf(ss.str());
+}
+
+}  // namespace evogait::sim

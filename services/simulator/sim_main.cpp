@@ -1,0 +1,127 @@
+// evogait-sim: run one trial from the command line, or measure the simulator's speed.
+//   evogait-sim evaluate --genome FILE.json [--duration S] [--seed N] [--options FILE.json]
+//                        [--record FILE.json]
+//   evogait-sim bench [--trials N] [--genome FILE.json]
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "evogait/common/error.h"
+#include "evogait/common/json_fields.h"
+#include "evogait/gait/genome.h"
+#include "evogait/sim/trial.h"
+#include "evogait/sim/trial_json.h"
+
+namespace {
+
+using evogait::Error;
+using evogait::ErrorCode;
+
+std::string ReadFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw Error(ErrorCode::kNotFound, what + " " + path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+evogait::gait::Genome LoadGenome(const std::string& path) {
+  const auto j = evogait::ParseJson(ReadFile(path, "genome"), "genome " + path);
+  try {
+    return evogait::gait::GenomeFromJson(j);
+  } catch (const Error& e) {
+    throw Error(e.code(), "genome " + path + ": " + e.what());
+  }
+}
+
+void WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!out) throw Error(ErrorCode::kNotFound, "cannot write " + path);
+  out << text;
+  if (!out) throw Error(ErrorCode::kInternal, "failed writing " + path);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"evogait-sim: one Nao walking trial in Bullet, on simulated time"};
+  app.require_subcommand(1);
+  std::string model_path = evogait::sim::SimModel::DefaultUrdfPath();
+  app.add_option("--model", model_path, "robot URDF")->capture_default_str();
+
+  auto* eval = app.add_subcommand("evaluate", "evaluate one genome and print its indicators as JSON");
+  std::string genome_path, options_path, record_path;
+  double duration_s = -1.0;
+  long long seed = -1;
+  eval->add_option("--genome", genome_path, "genome JSON file")->required();
+  eval->add_option("--duration", duration_s, "gait time in seconds (default 10)");
+  eval->add_option("--seed", seed, "seed for the trial's random choices");
+  eval->add_option("--options", options_path, "trial options JSON file");
+  eval->add_option("--record", record_path, "write the trajectory to this JSON file");
+
+  auto* bench = app.add_subcommand("bench", "measure trial throughput on one core");
+  int trials = 5;
+  std::string bench_genome = std::string(EVOGAIT_MODELS_DIR) + "/../config/genomes/reference.json";
+  bench->add_option("--trials", trials, "number of trials")->check(CLI::Range(1, 10000));
+  bench->add_option("--genome", bench_genome, "genome JSON file")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  try {
+    const auto model = evogait::sim::SimModel::LoadFile(model_path);
+    if (*eval) {
+      const auto genome = LoadGenome(genome_path);
+      evogait::sim::TrialOptions options;
+      if (!options_path.empty()) {
+        const auto j = evogait::ParseJson(ReadFile(options_path, "options"), "options " + options_path);
+        options = evogait::sim::TrialOptionsFromJson(j, "trial");
+      }
+      if (duration_s >= 0.0) options.duration_s = duration_s;
+      if (seed >= 0) options.seed = static_cast<std::uint64_t>(seed);
+      evogait::sim::Validate(options);
+      evogait::sim::Trajectory trajectory;
+      const auto result =
+          evogait::sim::EvaluateGait(*model, genome, options, record_path.empty() ? nullptr : &trajectory);
+      if (!record_path.empty()) WriteFile(record_path, evogait::sim::ToJson(trajectory).dump());
+      std::cout << evogait::sim::ToJson(result).dump() << "\n";
+      return 0;
+    }
+    if (*bench) {
+      const auto genome = LoadGenome(bench_genome);
+      evogait::sim::TrialOptions options;
+      long long steps = 0;
+      double sim_s = 0.0;
+      const auto start = std::chrono::steady_clock::now();
+      for (int i = 0; i < trials; ++i) {
+        const auto r = evogait::sim::EvaluateGait(*model, genome, options);
+        steps += r.physics_steps;
+        sim_s += r.sim_time_s;
+      }
+      const double wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      nlohmann::json out = {{"trials", trials},
+                            {"time_step_s", options.physics.time_step_s},
+                            {"solver_iterations", options.physics.solver_iterations},
+                            {"physics_steps", steps},
+                            {"wall_time_s", wall_s},
+                            {"steps_per_second", static_cast<double>(steps) / wall_s},
+                            {"real_time_factor", sim_s / wall_s},
+                            {"trials_per_second", trials / wall_s}};
+      std::cout << out.dump() << "\n";
+      return 0;
+    }
+  } catch (const Error& e) {
+    std::cerr << "evogait-sim: " << e.what() << "\n";
+    return e.code() == ErrorCode::kInvalidArgument ? 2 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "evogait-sim: unexpected error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
