@@ -1,0 +1,126 @@
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "evogait/evolve/optimizer.h"
+#include "evogait/evolve/random.h"
+#include "generational.h"
+
+namespace evogait::evolve {
+namespace {
+
+constexpr double kBlendAlpha = 0.5;
+
+class Ga final : public internal::Generational {
+ public:
+  Ga(const SearchSpace& space, const OptimizerOptions& options, const GaOptions& ga)
+      : Generational(space, options), ga_(ga), blend_(ga.crossover == "blend") {}
+
+  std::string_view name() const override { return "ga"; }
+
+ protected:
+  std::vector<Point> Generate() override {
+    return parents_.empty() ? FirstPopulation() : NextPopulation();
+  }
+
+  void Update(const std::vector<Point>& points, const std::vector<double>& fitness) override {
+    parents_ = points;
+    fitness_ = fitness;
+  }
+
+ private:
+  // initial_points, then points drawn around them (or uniform points if there are none).
+  std::vector<Point> FirstPopulation() {
+    const bool snap = options().snap_to_levels;
+    std::vector<Point> pop = internal::RepairedInitialPoints(space(), options());
+    const std::size_t seeds = pop.size();
+    while (pop.size() < static_cast<std::size_t>(options().population_size)) {
+      if (seeds == 0) {
+        pop.push_back(internal::UniformPoint(space(), rng(), snap));
+      } else {
+        const Point& center = pop[(pop.size() - seeds) % seeds];
+        pop.push_back(
+            internal::PointAround(space(), center, options().initial_spread, rng(), snap));
+      }
+    }
+    return pop;
+  }
+
+  // Elites, then children by tournament selection, crossover and mutation.
+  std::vector<Point> NextPopulation() {
+    const std::vector<std::size_t> ranked = internal::RankDescending(fitness_);
+    std::vector<Point> pop;
+    pop.reserve(static_cast<std::size_t>(options().population_size));
+    for (int e = 0; e < ga_.elitism; ++e) pop.push_back(parents_[ranked[e]]);
+    while (pop.size() < static_cast<std::size_t>(options().population_size)) {
+      std::vector<double> child = space().ToUnit(parents_[Tournament()]);
+      if (Bernoulli(rng(), ga_.crossover_rate)) {
+        const std::vector<double> other = space().ToUnit(parents_[Tournament()]);
+        child = Crossover(child, other);
+      }
+      Mutate(child);
+      pop.push_back(space().Repair(space().FromUnit(child), options().snap_to_levels));
+    }
+    return pop;
+  }
+
+  // Index of the fittest of tournament_size uniform draws; ties go to the earlier draw.
+  std::size_t Tournament() {
+    const std::uint64_t n = parents_.size();
+    std::size_t best = UniformIndex(rng(), n);
+    for (int t = 1; t < ga_.tournament_size; ++t) {
+      const std::size_t c = UniformIndex(rng(), n);
+      if (fitness_[c] > fitness_[best]) best = c;
+    }
+    return best;
+  }
+
+  // Uniform or BLX-0.5 crossover of two unit-space parents over the free genes.
+  std::vector<double> Crossover(const std::vector<double>& a, const std::vector<double>& b) {
+    std::vector<double> child = a;
+    for (std::size_t d = 0; d < child.size(); ++d) {
+      const Dimension& dim = space().dims[d];
+      if (dim.fixed) continue;
+      if (!blend_) {
+        child[d] = Bernoulli(rng(), 0.5) ? a[d] : b[d];
+        continue;
+      }
+      double other = b[d];
+      if (dim.periodic) {  // the copy of b's phase nearest to a's: blend along the shorter arc
+        if (other - a[d] > 0.5) other -= 1.0;
+        if (other - a[d] < -0.5) other += 1.0;
+      }
+      const double lo = std::min(a[d], other);
+      const double hi = std::max(a[d], other);
+      const double spread = kBlendAlpha * (hi - lo);
+      child[d] = Uniform(rng(), lo - spread, hi + spread);
+    }
+    return child;
+  }
+
+  // Gaussian mutation of each free gene with probability mutation_rate.
+  void Mutate(std::vector<double>& u) {
+    for (std::size_t d = 0; d < u.size(); ++d) {
+      if (space().dims[d].fixed) continue;
+      if (Bernoulli(rng(), ga_.mutation_rate)) u[d] += ga_.mutation_sigma * Normal(rng());
+    }
+  }
+
+  GaOptions ga_;
+  bool blend_;
+  std::vector<Point> parents_;  // the last told generation
+  std::vector<double> fitness_;
+};
+
+}  // namespace
+
+std::unique_ptr<Optimizer> MakeGa(const SearchSpace& space, const OptimizerOptions& options,
+                                  const GaOptions& ga) {
+  space.Validate();
+  options.Validate(space);
+  ga.Validate(options.population_size);
+  return std::make_unique<Ga>(space, options, ga);
+}
+
+}  // namespace evogait::evolve

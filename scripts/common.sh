@@ -1,0 +1,37 @@
+# Shared by scripts/test.sh and scripts/demo.sh: install what is missing, configure, build.
+# shellcheck shell=bash
+
+EVOGAIT_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+EVOGAIT_BUILD="${EVOGAIT_BUILD:-$EVOGAIT_ROOT/build}"
+
+EVOGAIT_PACKAGES=(
+  build-essential cmake pkg-config
+  libfastrtps-dev fastddsgen fastdds-tools libfastcdr-dev default-jre-headless
+  libbullet-dev libeigen3-dev libsqlite3-dev sqlite3 libcpp-httplib-dev nlohmann-json3-dev
+  libgtest-dev libbenchmark-dev liburdfdom-dev liburdfdom-tools libcli11-dev libspdlog-dev
+  prometheus-cpp-dev
+)
+
+log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
+
+ensure_packages() {
+  local missing=()
+  for p in "${EVOGAIT_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  log "installing missing Debian packages: ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build_project() {
+  local jobs
+  jobs="$(nproc 2>/dev/null || echo 2)"
+  log "configuring in $EVOGAIT_BUILD"
+  cmake -S "$EVOGAIT_ROOT" -B "$EVOGAIT_BUILD" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  log "building (binaries go to $EVOGAIT_ROOT/build/bin)"
+  cmake --build "$EVOGAIT_BUILD" -j "$jobs"
+}

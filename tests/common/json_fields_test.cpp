@@ -1,0 +1,55 @@
+#include "evogait/common/json_fields.h"
+
+#include <gtest/gtest.h>
+
+#include "evogait/common/error.h"
+
+namespace evogait {
+namespace {
+
+std::string MessageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+// Unknown keys are rejected with their full path.
+TEST(JsonFields, UnknownKeyNamesFullPath) {
+  const auto j = nlohmann::json::parse(R"({"a": 1, "typo": 2})");
+  EXPECT_EQ(MessageOf([&] { RequireObjectWithKeys(j, "ga", {"a"}); }), "ga.typo: unknown field");
+  EXPECT_NO_THROW(RequireObjectWithKeys(j, "ga", {"a", "typo"}));
+}
+
+// Numbers must be present, numeric and finite; the message says which.
+TEST(JsonFields, ReadNumberChecksPresenceAndType) {
+  const auto j = nlohmann::json::parse(R"({"x": "3", "y": 2.5})");
+  EXPECT_EQ(MessageOf([&] { ReadNumber(j, "x", "p"); }), "p.x: expected a number");
+  EXPECT_EQ(MessageOf([&] { ReadNumber(j, "z", "p"); }), "p.z: missing field");
+  EXPECT_DOUBLE_EQ(ReadNumber(j, "y", "p"), 2.5);
+}
+
+// Integers accept integral floats but reject fractions and strings.
+TEST(JsonFields, ReadOptionalIntRejectsFractions) {
+  long long v = 7;
+  const auto j = nlohmann::json::parse(R"({"a": 4.0, "b": 4.5, "c": "4"})");
+  ReadOptionalInt(j, "a", "", v);
+  EXPECT_EQ(v, 4);
+  EXPECT_EQ(MessageOf([&] { ReadOptionalInt(j, "b", "", v); }), "b: expected an integer");
+  EXPECT_EQ(MessageOf([&] { ReadOptionalInt(j, "c", "", v); }), "c: expected an integer");
+  ReadOptionalInt(j, "absent", "", v);
+  EXPECT_EQ(v, 4);
+}
+
+// Malformed text becomes an invalid-argument error naming what was parsed.
+TEST(JsonFields, ParseJsonReportsMalformedInput) {
+  EXPECT_NE(MessageOf([] { ParseJson("{\"a\": ", "genome g.json"); }).find("genome g.json: malformed JSON"),
+            std::string::npos);
+  EXPECT_EQ(ParseJson("[1,2]", "x").size(), 2u);
+}
+
+}  // namespace evogait

@@ -1,0 +1,1 @@
+evogait_add_test(robot_tests SOURCES robot_model_test.cpp body_tree_test.cpp LIBS evogait_robot)

@@ -1,0 +1,85 @@
+#include "evogait/sim/indicators.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace evogait::sim {
+namespace {
+
+const FallLimits kLimits{0.2, 0.8};
+
+std::vector<TorsoSample> Line(double vx, double vy, double seconds, double dt) {
+  std::vector<TorsoSample> s;
+  for (int k = 0; k * dt <= seconds + 1e-12; ++k) {
+    const double t = k * dt;
+    s.push_back({t, 1.0 + vx * t, -2.0 + vy * t, 0.3, 0.05});
+  }
+  return s;
+}
+
+}  // namespace
+
+// A straight walk at 0.2 m/s for 10 s: 2 m, 0.2 m/s, no deviation.
+TEST(Indicators, StraightWalk) {
+  const Indicators ind = ComputeIndicators(Line(0.2, 0.0, 10.0, 0.01), kLimits);
+  EXPECT_NEAR(ind.distance_m, 2.0, 1e-9);
+  EXPECT_NEAR(ind.speed_mps, 0.2, 1e-9);
+  EXPECT_NEAR(ind.lateral_deviation_m, 0.0, 1e-12);
+  EXPECT_NEAR(ind.accumulated_deviation_m, 0.0, 1e-12);
+  EXPECT_FALSE(ind.fell);
+  EXPECT_NEAR(ind.gait_time_s, 10.0, 1e-9);
+}
+
+// A linear lateral drift of 0.01 m/s: final deviation 0.1 m; the mean deviation is half that.
+TEST(Indicators, LinearDriftAccumulatesHalfTheFinalDeviation) {
+  const Indicators ind = ComputeIndicators(Line(0.1, -0.01, 10.0, 0.01), kLimits);
+  EXPECT_NEAR(ind.lateral_deviation_m, 0.1, 1e-9);
+  EXPECT_NEAR(ind.accumulated_deviation_m, 0.05, 1e-9);
+}
+
+// A sideways oscillation that ends on the line has no final deviation but a mean of 2A/pi.
+TEST(Indicators, OscillationIsCaughtByAccumulatedDeviation) {
+  std::vector<TorsoSample> s;
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = k * 0.01;
+    s.push_back({t, 0.05 * t, 0.03 * std::sin(M_PI * t), 0.3, 0.0});
+  }
+  const Indicators ind = ComputeIndicators(s, kLimits);
+  EXPECT_NEAR(ind.lateral_deviation_m, 0.0, 1e-9);
+  EXPECT_NEAR(ind.accumulated_deviation_m, 0.03 * 2 / M_PI, 1e-5);
+}
+
+// A torso dropping below the height limit is a fall at that sample; later samples are ignored.
+TEST(Indicators, FallByHeightStopsTheTrial) {
+  auto s = Line(0.1, 0.0, 5.0, 0.1);
+  for (auto& p : s)
+    if (p.t_s >= 2.0 - 1e-9) p.z_m = 0.1;
+  const Indicators ind = ComputeIndicators(s, kLimits);
+  EXPECT_TRUE(ind.fell);
+  EXPECT_NEAR(ind.fall_time_s, 2.0, 1e-9);
+  EXPECT_NEAR(ind.gait_time_s, 2.0, 1e-9);
+  EXPECT_NEAR(ind.distance_m, 0.2, 1e-9);
+}
+
+// Tilting beyond the limit is a fall even with the torso high.
+TEST(Indicators, FallByTilt) {
+  auto s = Line(0.1, 0.0, 5.0, 0.1);
+  s[30].tilt_rad = 0.9;
+  const Indicators ind = ComputeIndicators(s, kLimits);
+  EXPECT_TRUE(ind.fell);
+  EXPECT_NEAR(ind.fall_time_s, s[30].t_s, 1e-12);
+  EXPECT_NEAR(ind.max_tilt_deg, 0.9 * 180 / M_PI, 1e-9);
+}
+
+// Walking backwards gives a negative distance and speed; no samples give zeros.
+TEST(Indicators, BackwardsAndEmpty) {
+  const Indicators back = ComputeIndicators(Line(-0.05, 0.0, 4.0, 0.01), kLimits);
+  EXPECT_NEAR(back.distance_m, -0.2, 1e-9);
+  EXPECT_LT(back.speed_mps, 0.0);
+  const Indicators none = ComputeIndicators({}, kLimits);
+  EXPECT_EQ(none.gait_time_s, 0.0);
+  EXPECT_FALSE(none.fell);
+}
+
+}  // namespace evogait::sim

@@ -1,0 +1,54 @@
+#include "evogait/sim/options.h"
+
+#include <gtest/gtest.h>
+
+#include "evogait/common/error.h"
+
+namespace evogait::sim {
+namespace {
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    TrialOptionsFromJson(nlohmann::json::parse(text), "trial");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+// Defaults are valid and keep the physics step at or below 2 ms.
+TEST(TrialOptions, DefaultsAreValid) {
+  TrialOptions o;
+  EXPECT_NO_THROW(Validate(o));
+  EXPECT_LE(o.physics.time_step_s, 0.002);
+  EXPECT_EQ(o.duration_s, 10.0);
+}
+
+// JSON overrides apply and round-trip through ToJson.
+TEST(TrialOptions, JsonRoundTrip) {
+  const TrialOptions o = TrialOptionsFromJson(nlohmann::json::parse(
+      R"({"duration_s": 4, "physics": {"time_step_s": 0.001, "solver_iterations": 20},
+          "fitness": {"preset": "original"}})"));
+  EXPECT_EQ(o.duration_s, 4.0);
+  EXPECT_EQ(o.physics.solver_iterations, 20);
+  EXPECT_EQ(o.fitness.preset, FitnessPreset::kOriginal);
+  const TrialOptions back = TrialOptionsFromJson(ToJson(o));
+  EXPECT_EQ(back.physics.time_step_s, 0.001);
+  EXPECT_EQ(back.fitness.preset, FitnessPreset::kOriginal);
+}
+
+// Bad values are rejected with the field's full name.
+TEST(TrialOptions, ErrorsNameTheField) {
+  EXPECT_NE(ErrorOf(R"({"duration_s": -1})").find("trial.duration_s"), std::string::npos);
+  EXPECT_EQ(ErrorOf(R"({"physics": {"step": 1}})"), "trial.physics.step: unknown field");
+  EXPECT_NE(ErrorOf(R"({"physics": {"solver_iterations": 0}})").find("solver_iterations"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"fitness": {"preset": "fast"}})").find("trial.fitness.preset"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"servo": {"control_rate_hz": 1000}, "physics": {"time_step_s": 0.004}})")
+                .find("control_rate_hz"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf(R"({"seed": -3})"), "trial.seed: must be >= 0");
+}
+
+}  // namespace evogait::sim
