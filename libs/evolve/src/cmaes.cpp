@@ -68,28 +68,25 @@ class Cmaes final : public internal::Generational {
  protected:
   std::vector<Point> Generate() override {
     samples_.clear();
-    injected_ = 0;
-    if (generation() == 0) {
-      for (const Point& p : internal::RepairedInitialPoints(space(), options())) {
-        samples_.push_back(ToFree(p));
-      }
-      injected_ = samples_.size();
+    std::vector<Point> pop;
+    if (generation() == 0) {  // injected as given, not through a unit-space round trip
+      pop = internal::RepairedInitialPoints(space(), options());
+      for (const Point& p : pop) samples_.push_back(ToFree(p));
     }
+    injected_ = samples_.size();
     const auto dim = mean_.size();
     while (samples_.size() < static_cast<std::size_t>(options().population_size)) {
       VectorXd z(dim);
       for (Eigen::Index i = 0; i < dim; ++i) z[i] = Normal(rng());
       samples_.push_back(mean_ + sigma_ * (b_ * d_.cwiseProduct(z)));
+      pop.push_back(ToPoint(samples_.back()));
     }
-    std::vector<Point> pop;
-    pop.reserve(samples_.size());
-    for (const VectorXd& x : samples_) pop.push_back(ToPoint(x));
     return pop;
   }
 
   void Update(const std::vector<Point>&, const std::vector<double>& fitness) override {
     const auto n = static_cast<double>(free_.size());
-    const std::vector<std::size_t> ranked = internal::RankDescending(fitness);
+    const std::vector<std::size_t> ranked = internal::RankDescending(PenalisedFitness(fitness));
     // Steps of the mu best, in units of sigma. Injected points did not come from the search
     // distribution; their step is shortened to Mahalanobis length at most sqrt(n) + 2n/(n+2)
     // (Hansen, "Injecting external solutions into CMA-ES", 2011) so one far-away seed cannot
@@ -136,6 +133,54 @@ class Cmaes final : public internal::Generational {
   }
 
  private:
+  // The fitness used for ranking: raw samples outside the box lose fitness in proportion to
+  // their squared distance from it, measured in typical steps sigma^2 tr(C) / n and scaled by
+  // the generation's fitness interquartile range (or full range if that is 0). Ties, e.g. among
+  // samples clamped onto the same corner, go to the sample nearer the box. Without this every
+  // step beyond a bound ranks as well as the bound itself, the selected steps point outwards
+  // generation after generation, and step-size adaptation reads that as a reason to grow.
+  std::vector<double> PenalisedFitness(const std::vector<double>& fitness) const {
+    const std::size_t count = fitness.size();
+    std::vector<double> outside(count, 0.0);
+    bool any = false;
+    for (std::size_t k = 0; k < count; ++k) {
+      for (std::size_t i = 0; i < free_.size(); ++i) {
+        if (space().dims[free_[i]].periodic) continue;  // wrapping is exact, not a repair
+        const double v = samples_[k][static_cast<Eigen::Index>(i)];
+        const double excess = v < 0.0 ? -v : (v > 1.0 ? v - 1.0 : 0.0);
+        outside[k] += excess * excess;
+      }
+      any = any || outside[k] > 0.0;
+    }
+    if (!any) return fitness;
+
+    std::vector<double> sorted = fitness;
+    std::sort(sorted.begin(), sorted.end());
+    const auto at = [&](double q) {
+      return sorted[static_cast<std::size_t>(std::lround(q * static_cast<double>(count - 1)))];
+    };
+    double scale = at(0.75) - at(0.25);
+    if (!(scale > 0.0)) scale = sorted.back() - sorted.front();
+    const double step2 = sigma_ * sigma_ * c_.trace() / static_cast<double>(free_.size());
+    // The penalty is bounded by scale * 1e6 so huge sigma or distance cannot overflow, and the
+    // tie-break term, far below any fitness difference, orders equal fitness by distance.
+    std::vector<double> key(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const double steps = std::min(outside[k] / step2, 1e6);
+      key[k] = fitness[k] - scale * steps;
+    }
+    std::vector<std::size_t> order(count);
+    for (std::size_t k = 0; k < count; ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      if (key[a] != key[b]) return key[a] > key[b];
+      return outside[a] < outside[b];
+    });
+    // Re-express the order as descending values so RankDescending reproduces it exactly.
+    std::vector<double> rank_value(count);
+    for (std::size_t r = 0; r < count; ++r) rank_value[order[r]] = -static_cast<double>(r);
+    return rank_value;
+  }
+
   // C = B D^2 B^T, with the eigenvalues floored so that D stays invertible.
   void Decompose() {
     c_ = 0.5 * (c_ + c_.transpose());

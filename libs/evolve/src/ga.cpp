@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -47,20 +49,19 @@ class Ga final : public internal::Generational {
     return pop;
   }
 
-  // Elites, then children by tournament selection, crossover and mutation.
+  // Elites, then children by tournament selection, crossover and mutation. Genes are copied
+  // in their own units and go through unit space only when an operator changes them, so a
+  // copied gene keeps its exact value.
   std::vector<Point> NextPopulation() {
     const std::vector<std::size_t> ranked = internal::RankDescending(fitness_);
     std::vector<Point> pop;
     pop.reserve(static_cast<std::size_t>(options().population_size));
     for (int e = 0; e < ga_.elitism; ++e) pop.push_back(parents_[ranked[e]]);
     while (pop.size() < static_cast<std::size_t>(options().population_size)) {
-      std::vector<double> child = space().ToUnit(parents_[Tournament()]);
-      if (Bernoulli(rng(), ga_.crossover_rate)) {
-        const std::vector<double> other = space().ToUnit(parents_[Tournament()]);
-        child = Crossover(child, other);
-      }
+      Point child = parents_[Tournament()];
+      if (Bernoulli(rng(), ga_.crossover_rate)) child = Crossover(child, parents_[Tournament()]);
       Mutate(child);
-      pop.push_back(space().Repair(space().FromUnit(child), options().snap_to_levels));
+      pop.push_back(space().Repair(child, options().snap_to_levels));
     }
     return pop;
   }
@@ -76,9 +77,9 @@ class Ga final : public internal::Generational {
     return best;
   }
 
-  // Uniform or BLX-0.5 crossover of two unit-space parents over the free genes.
-  std::vector<double> Crossover(const std::vector<double>& a, const std::vector<double>& b) {
-    std::vector<double> child = a;
+  // Uniform or BLX-0.5 crossover of two parents over the free genes.
+  Point Crossover(const Point& a, const Point& b) {
+    Point child = a;
     for (std::size_t d = 0; d < child.size(); ++d) {
       const Dimension& dim = space().dims[d];
       if (dim.fixed) continue;
@@ -86,24 +87,29 @@ class Ga final : public internal::Generational {
         child[d] = Bernoulli(rng(), 0.5) ? a[d] : b[d];
         continue;
       }
-      double other = b[d];
+      const double width = dim.max - dim.min;
+      const double ua = (a[d] - dim.min) / width;
+      double ub = (b[d] - dim.min) / width;
       if (dim.periodic) {  // the copy of b's phase nearest to a's: blend along the shorter arc
-        if (other - a[d] > 0.5) other -= 1.0;
-        if (other - a[d] < -0.5) other += 1.0;
+        if (ub - ua > 0.5) ub -= 1.0;
+        if (ub - ua < -0.5) ub += 1.0;
       }
-      const double lo = std::min(a[d], other);
-      const double hi = std::max(a[d], other);
+      const double lo = std::min(ua, ub);
+      const double hi = std::max(ua, ub);
       const double spread = kBlendAlpha * (hi - lo);
-      child[d] = Uniform(rng(), lo - spread, hi + spread);
+      child[d] = dim.min + width * Uniform(rng(), lo - spread, hi + spread);
     }
     return child;
   }
 
-  // Gaussian mutation of each free gene with probability mutation_rate.
-  void Mutate(std::vector<double>& u) {
-    for (std::size_t d = 0; d < u.size(); ++d) {
-      if (space().dims[d].fixed) continue;
-      if (Bernoulli(rng(), ga_.mutation_rate)) u[d] += ga_.mutation_sigma * Normal(rng());
+  // Gaussian mutation, in unit space, of each free gene with probability mutation_rate.
+  void Mutate(Point& x) {
+    for (std::size_t d = 0; d < x.size(); ++d) {
+      const Dimension& dim = space().dims[d];
+      if (dim.fixed) continue;
+      if (Bernoulli(rng(), ga_.mutation_rate)) {
+        x[d] += (dim.max - dim.min) * ga_.mutation_sigma * Normal(rng());
+      }
     }
   }
 

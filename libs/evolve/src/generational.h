@@ -48,7 +48,8 @@ std::vector<Point> RepairedInitialPoints(const SearchSpace& space,
 // one engine output per free dimension (more only on the rare rejection in UniformIndex).
 Point UniformPoint(const SearchSpace& space, Rng& rng, bool snap);
 
-// `center` plus N(0, spread^2) in unit space on every free gene, repaired.
+// `center` plus N(0, spread^2) in unit space (spread times the range) on every free gene,
+// repaired.
 Point PointAround(const SearchSpace& space, const Point& center, double spread, Rng& rng,
                   bool snap);
 

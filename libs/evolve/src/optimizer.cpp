@@ -178,11 +178,12 @@ Point UniformPoint(const SearchSpace& space, Rng& rng, bool snap) {
 
 Point PointAround(const SearchSpace& space, const Point& center, double spread, Rng& rng,
                   bool snap) {
-  std::vector<double> u = space.ToUnit(center);
+  Point x = center;
   for (std::size_t d = 0; d < space.size(); ++d) {
-    if (!space.dims[d].fixed) u[d] += spread * Normal(rng);
+    const Dimension& dim = space.dims[d];
+    if (!dim.fixed) x[d] += (dim.max - dim.min) * spread * Normal(rng);
   }
-  return space.Repair(space.FromUnit(u), snap);
+  return space.Repair(x, snap);
 }
 
 std::vector<std::size_t> RankDescending(const std::vector<double>& fitness) {

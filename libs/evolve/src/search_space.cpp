@@ -19,6 +19,7 @@ double Divisions(const Dimension& dim) {
 
 // Wraps v into [min, max), the half-open period of a periodic dimension.
 double Wrap(const Dimension& dim, double v) {
+  if (v >= dim.min && v < dim.max) return v;  // keep in-range values exact
   const double period = dim.max - dim.min;
   double w = dim.min + std::fmod(v - dim.min, period);
   if (w < dim.min) w += period;

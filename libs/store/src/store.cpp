@@ -1,0 +1,371 @@
+#include "evogait/store/store.h"
+
+#include <sqlite3.h>
+
+#include <functional>
+
+#include "evogait/common/error.h"
+#include "migrations.h"
+
+namespace evogait::store {
+namespace {
+
+[[noreturn]] void Fail(sqlite3* db, const std::string& what) {
+  throw Error(ErrorCode::kInternal, "database: " + what + ": " + (db ? sqlite3_errmsg(db) : "no connection"));
+}
+
+// A prepared statement with typed binding and reading.
+class Stmt {
+ public:
+  Stmt(sqlite3* db, std::string_view sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql.data(), static_cast<int>(sql.size()), &s_, nullptr) != SQLITE_OK)
+      Fail(db, "prepare " + std::string(sql.substr(0, 60)));
+  }
+  ~Stmt() { sqlite3_finalize(s_); }
+  Stmt(const Stmt&) = delete;
+  Stmt& operator=(const Stmt&) = delete;
+
+  Stmt& Bind(int i, std::int64_t v) { return Check(sqlite3_bind_int64(s_, i, v)); }
+  Stmt& Bind(int i, int v) { return Check(sqlite3_bind_int64(s_, i, v)); }
+  Stmt& Bind(int i, double v) { return Check(sqlite3_bind_double(s_, i, v)); }
+  Stmt& Bind(int i, const std::string& v) {
+    return Check(sqlite3_bind_text(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
+  }
+  // Returns true while there is a row.
+  bool Step() {
+    const int rc = sqlite3_step(s_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    Fail(db_, "step");
+  }
+  int StepResult() { return sqlite3_step(s_); }
+  std::int64_t Int(int c) const { return sqlite3_column_int64(s_, c); }
+  double Real(int c) const { return sqlite3_column_double(s_, c); }
+  bool IsNull(int c) const { return sqlite3_column_type(s_, c) == SQLITE_NULL; }
+  std::string Text(int c) const {
+    const auto* p = sqlite3_column_text(s_, c);
+    return p ? std::string(reinterpret_cast<const char*>(p)) : std::string();
+  }
+
+ private:
+  Stmt& Check(int rc) {
+    if (rc != SQLITE_OK) Fail(db_, "bind");
+    return *this;
+  }
+  sqlite3* db_;
+  sqlite3_stmt* s_ = nullptr;
+};
+
+constexpr std::string_view kEvaluationColumns =
+    "id, experiment_id, generation, individual, frequency_hz, hip_pitch_amplitude_deg, "
+    "hip_pitch_offset_deg, knee_pitch_amplitude_deg, knee_pitch_phase_rad, knee_pitch_offset_deg, "
+    "ankle_pitch_amplitude_deg, ankle_pitch_phase_rad, ankle_pitch_offset_deg, swing_amplitude, "
+    "distance_m, speed_mps, lateral_deviation_m, accumulated_deviation_m, fell, fall_time_s, "
+    "gait_time_s, max_tilt_deg, min_torso_height_m, fitness, sim_time_s, wall_time_s, worker, "
+    "created_at";
+
+EvaluationRow ReadEvaluation(const Stmt& s) {
+  EvaluationRow r;
+  r.id = s.Int(0);
+  r.experiment_id = s.Int(1);
+  r.generation = static_cast<int>(s.Int(2));
+  r.individual = static_cast<int>(s.Int(3));
+  for (std::size_t g = 0; g < kGenes; ++g) r.genes[g] = s.Real(4 + static_cast<int>(g));
+  r.distance_m = s.Real(14);
+  r.speed_mps = s.Real(15);
+  r.lateral_deviation_m = s.Real(16);
+  r.accumulated_deviation_m = s.Real(17);
+  r.fell = s.Int(18) != 0;
+  r.fall_time_s = s.Real(19);
+  r.gait_time_s = s.Real(20);
+  r.max_tilt_deg = s.Real(21);
+  r.min_torso_height_m = s.Real(22);
+  r.fitness = s.Real(23);
+  r.sim_time_s = s.Real(24);
+  r.wall_time_s = s.Real(25);
+  r.worker = s.Text(26);
+  r.created_at = s.Text(27);
+  return r;
+}
+
+constexpr std::string_view kExperimentSelect =
+    "SELECT e.id, e.name, e.algorithm, e.config, e.seed, e.status, COALESCE(e.error, ''), "
+    "e.evaluations_total, "
+    "(SELECT COUNT(*) FROM evaluations v WHERE v.experiment_id = e.id), "
+    "(SELECT MAX(fitness) FROM evaluations v WHERE v.experiment_id = e.id), "
+    "e.created_at, COALESCE(e.started_at, ''), COALESCE(e.finished_at, '') FROM experiments e ";
+
+ExperimentRow ReadExperiment(const Stmt& s) {
+  ExperimentRow r;
+  r.id = s.Int(0);
+  r.name = s.Text(1);
+  r.algorithm = s.Text(2);
+  r.config_json = s.Text(3);
+  r.seed = s.Int(4);
+  r.status = s.Text(5);
+  r.error = s.Text(6);
+  r.evaluations_total = s.Int(7);
+  r.evaluations_done = s.Int(8);
+  if (!s.IsNull(9)) r.best_fitness = s.Real(9);
+  r.created_at = s.Text(10);
+  r.started_at = s.Text(11);
+  r.finished_at = s.Text(12);
+  return r;
+}
+
+bool ValidStatus(const std::string& s) {
+  return s == "queued" || s == "running" || s == "completed" || s == "cancelled" || s == "failed";
+}
+
+std::string OrderColumn(const std::string& c) {
+  for (const char* ok : {"id", "fitness", "speed_mps", "distance_m", "lateral_deviation_m",
+                         "accumulated_deviation_m", "generation", "wall_time_s"})
+    if (c == ok) return c;
+  ThrowInvalid("order_by: unknown column \"" + c + "\"");
+}
+
+}  // namespace
+
+const std::array<std::string_view, kGenes>& GeneColumns() {
+  static const std::array<std::string_view, kGenes> c = {
+      "frequency_hz",          "hip_pitch_amplitude_deg",  "hip_pitch_offset_deg",
+      "knee_pitch_amplitude_deg", "knee_pitch_phase_rad",  "knee_pitch_offset_deg",
+      "ankle_pitch_amplitude_deg", "ankle_pitch_phase_rad", "ankle_pitch_offset_deg",
+      "swing_amplitude"};
+  return c;
+}
+
+struct Store::Impl {
+  sqlite3* db = nullptr;
+  ~Impl() { sqlite3_close(db); }
+  void Exec(const std::string& sql) {
+    char* err = nullptr;
+    if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+      std::string msg = err ? err : "unknown";
+      sqlite3_free(err);
+      throw Error(ErrorCode::kInternal, "database: " + msg);
+    }
+  }
+  int UserVersion() {
+    Stmt s(db, "PRAGMA user_version");
+    s.Step();
+    return static_cast<int>(s.Int(0));
+  }
+  // Runs f inside BEGIN IMMEDIATE ... COMMIT, rolling back on any exception.
+  template <typename F>
+  auto Transaction(F&& f) {
+    Exec("BEGIN IMMEDIATE");
+    try {
+      if constexpr (std::is_void_v<decltype(f())>) {
+        f();
+        Exec("COMMIT");
+      } else {
+        auto r = f();
+        Exec("COMMIT");
+        return r;
+      }
+    } catch (...) {
+      sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+      throw;
+    }
+  }
+};
+
+Store::Store(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Store::~Store() = default;
+
+int Store::LatestSchemaVersion() { return Migrations().empty() ? 0 : Migrations().back().version; }
+
+std::unique_ptr<Store> Store::Open(const std::string& path) { return OpenAtVersion(path, LatestSchemaVersion()); }
+
+std::unique_ptr<Store> Store::OpenAtVersion(const std::string& path, int version) {
+  auto impl = std::make_unique<Impl>();
+  if (sqlite3_open_v2(path.c_str(), &impl->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
+                      nullptr) != SQLITE_OK) {
+    throw Error(ErrorCode::kInternal, "database " + path + ": cannot open: " + sqlite3_errmsg(impl->db));
+  }
+  sqlite3_busy_timeout(impl->db, 10000);
+  impl->Exec("PRAGMA journal_mode=WAL");
+  impl->Exec("PRAGMA synchronous=NORMAL");
+  impl->Exec("PRAGMA foreign_keys=ON");
+  const int current = impl->UserVersion();
+  if (current > LatestSchemaVersion()) {
+    throw Error(ErrorCode::kFailedPrecondition,
+                "database " + path + ": schema version " + std::to_string(current) +
+                    " is newer than this program's " + std::to_string(LatestSchemaVersion()));
+  }
+  for (const Migration& m : Migrations()) {
+    if (m.version <= current || m.version > version) continue;
+    impl->Transaction([&] {
+      // Another process may have migrated between our read and the lock.
+      if (impl->UserVersion() >= m.version) return;
+      impl->Exec(std::string(m.sql));
+      impl->Exec("PRAGMA user_version = " + std::to_string(m.version));
+    });
+  }
+  return std::unique_ptr<Store>(new Store(std::move(impl)));
+}
+
+int Store::SchemaVersion() const { return impl_->UserVersion(); }
+
+std::int64_t Store::CreateExperiment(const std::string& name, const std::string& algorithm,
+                                     const std::string& config_json, std::int64_t seed,
+                                     std::int64_t evaluations_total) {
+  Stmt s(impl_->db,
+         "INSERT INTO experiments (name, algorithm, config, seed, evaluations_total) VALUES (?, ?, ?, ?, ?)");
+  s.Bind(1, name).Bind(2, algorithm).Bind(3, config_json).Bind(4, seed).Bind(5, evaluations_total);
+  s.Step();
+  return sqlite3_last_insert_rowid(impl_->db);
+}
+
+std::optional<ExperimentRow> Store::GetExperiment(std::int64_t id) const {
+  Stmt s(impl_->db, std::string(kExperimentSelect) + "WHERE e.id = ?");
+  s.Bind(1, id);
+  if (!s.Step()) return std::nullopt;
+  return ReadExperiment(s);
+}
+
+std::vector<ExperimentRow> Store::ListExperiments(const std::string& status, int limit, int offset) const {
+  Stmt s(impl_->db, std::string(kExperimentSelect) +
+                        "WHERE (?1 = '' OR e.status = ?1) ORDER BY e.id DESC LIMIT ?2 OFFSET ?3");
+  s.Bind(1, status).Bind(2, limit).Bind(3, offset);
+  std::vector<ExperimentRow> out;
+  while (s.Step()) out.push_back(ReadExperiment(s));
+  return out;
+}
+
+std::int64_t Store::CountExperiments(const std::string& status) const {
+  Stmt s(impl_->db, "SELECT COUNT(*) FROM experiments WHERE (?1 = '' OR status = ?1)");
+  s.Bind(1, status);
+  s.Step();
+  return s.Int(0);
+}
+
+std::vector<std::int64_t> Store::ExperimentsWithStatus(const std::vector<std::string>& statuses) const {
+  std::vector<std::int64_t> out;
+  Stmt s(impl_->db, "SELECT id, status FROM experiments ORDER BY id");
+  while (s.Step()) {
+    const std::string st = s.Text(1);
+    for (const auto& want : statuses)
+      if (st == want) out.push_back(s.Int(0));
+  }
+  return out;
+}
+
+void Store::SetStatus(std::int64_t id, const std::string& status, const std::string& error) {
+  if (!ValidStatus(status)) ThrowInvalid("status: unknown status \"" + status + "\"");
+  Stmt s(impl_->db,
+         "UPDATE experiments SET status = ?1, error = NULLIF(?2, ''), "
+         "started_at = CASE WHEN ?1 = 'running' AND started_at IS NULL "
+         "THEN strftime('%Y-%m-%dT%H:%M:%fZ', 'now') ELSE started_at END, "
+         "finished_at = CASE WHEN ?1 IN ('completed', 'cancelled', 'failed') "
+         "THEN strftime('%Y-%m-%dT%H:%M:%fZ', 'now') ELSE finished_at END WHERE id = ?3");
+  s.Bind(1, status).Bind(2, error).Bind(3, id);
+  s.Step();
+  if (sqlite3_changes(impl_->db) == 0)
+    throw Error(ErrorCode::kNotFound, "experiment " + std::to_string(id) + " does not exist");
+}
+
+bool Store::InsertEvaluation(const EvaluationRow& r) {
+  Stmt s(impl_->db,
+         "INSERT OR IGNORE INTO evaluations (experiment_id, generation, individual, frequency_hz, "
+         "hip_pitch_amplitude_deg, hip_pitch_offset_deg, knee_pitch_amplitude_deg, "
+         "knee_pitch_phase_rad, knee_pitch_offset_deg, ankle_pitch_amplitude_deg, "
+         "ankle_pitch_phase_rad, ankle_pitch_offset_deg, swing_amplitude, distance_m, speed_mps, "
+         "lateral_deviation_m, accumulated_deviation_m, fell, fall_time_s, gait_time_s, "
+         "max_tilt_deg, min_torso_height_m, fitness, sim_time_s, wall_time_s, worker) VALUES "
+         "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+  const double reals[] = {r.distance_m,   r.speed_mps,   r.lateral_deviation_m, r.accumulated_deviation_m};
+  const double after_fell[] = {r.fall_time_s, r.gait_time_s, r.max_tilt_deg,
+                               r.min_torso_height_m, r.fitness, r.sim_time_s, r.wall_time_s};
+  int i = 1;
+  s.Bind(i++, r.experiment_id);
+  s.Bind(i++, r.generation);
+  s.Bind(i++, r.individual);
+  for (double g : r.genes) s.Bind(i++, g);
+  for (double v : reals) s.Bind(i++, v);
+  s.Bind(i++, r.fell ? 1 : 0);
+  for (double v : after_fell) s.Bind(i++, v);
+  s.Bind(i++, r.worker);
+  const int rc = s.StepResult();
+  if (rc != SQLITE_DONE) Fail(impl_->db, "insert evaluation");
+  return sqlite3_changes(impl_->db) > 0;
+}
+
+std::vector<EvaluationRow> Store::Evaluations(std::int64_t experiment_id, const EvaluationQuery& q) const {
+  const std::string sql = "SELECT " + std::string(kEvaluationColumns) +
+                          " FROM evaluations WHERE experiment_id = ?1 AND (?2 IS NULL OR generation = ?2)"
+                          " AND (?3 IS NULL OR fell = ?3) AND (?4 IS NULL OR fitness >= ?4) ORDER BY " +
+                          OrderColumn(q.order_by) + (q.descending ? " DESC" : " ASC") +
+                          ", id ASC LIMIT ?5 OFFSET ?6";
+  Stmt s(impl_->db, sql);
+  s.Bind(1, experiment_id);
+  if (q.generation) s.Bind(2, *q.generation);
+  if (q.fell) s.Bind(3, *q.fell ? 1 : 0);
+  if (q.min_fitness) s.Bind(4, *q.min_fitness);
+  s.Bind(5, q.limit).Bind(6, q.offset);
+  std::vector<EvaluationRow> out;
+  while (s.Step()) out.push_back(ReadEvaluation(s));
+  return out;
+}
+
+std::int64_t Store::CountEvaluations(std::int64_t experiment_id, const EvaluationQuery& q) const {
+  Stmt s(impl_->db,
+         "SELECT COUNT(*) FROM evaluations WHERE experiment_id = ?1 AND (?2 IS NULL OR generation = ?2)"
+         " AND (?3 IS NULL OR fell = ?3) AND (?4 IS NULL OR fitness >= ?4)");
+  s.Bind(1, experiment_id);
+  if (q.generation) s.Bind(2, *q.generation);
+  if (q.fell) s.Bind(3, *q.fell ? 1 : 0);
+  if (q.min_fitness) s.Bind(4, *q.min_fitness);
+  s.Step();
+  return s.Int(0);
+}
+
+std::vector<EvaluationRow> Store::GenerationEvaluations(std::int64_t experiment_id, int generation) const {
+  Stmt s(impl_->db, "SELECT " + std::string(kEvaluationColumns) +
+                        " FROM evaluations WHERE experiment_id = ? AND generation = ? ORDER BY individual");
+  s.Bind(1, experiment_id).Bind(2, generation);
+  std::vector<EvaluationRow> out;
+  while (s.Step()) out.push_back(ReadEvaluation(s));
+  return out;
+}
+
+std::optional<EvaluationRow> Store::Best(std::int64_t experiment_id) const {
+  Stmt s(impl_->db, "SELECT " + std::string(kEvaluationColumns) +
+                        " FROM evaluations WHERE experiment_id = ? ORDER BY fitness DESC, id ASC LIMIT 1");
+  s.Bind(1, experiment_id);
+  if (!s.Step()) return std::nullopt;
+  return ReadEvaluation(s);
+}
+
+void Store::InsertGeneration(const GenerationRow& r) {
+  Stmt s(impl_->db,
+         "INSERT OR IGNORE INTO generations (experiment_id, generation, best_fitness, mean_fitness, "
+         "worst_fitness, diversity, evaluations) VALUES (?, ?, ?, ?, ?, ?, ?)");
+  s.Bind(1, r.experiment_id).Bind(2, r.generation).Bind(3, r.best_fitness).Bind(4, r.mean_fitness);
+  s.Bind(5, r.worst_fitness).Bind(6, r.diversity).Bind(7, r.evaluations);
+  s.Step();
+}
+
+std::vector<GenerationRow> Store::Generations(std::int64_t experiment_id) const {
+  Stmt s(impl_->db,
+         "SELECT experiment_id, generation, best_fitness, mean_fitness, worst_fitness, diversity, "
+         "evaluations, finished_at FROM generations WHERE experiment_id = ? ORDER BY generation");
+  s.Bind(1, experiment_id);
+  std::vector<GenerationRow> out;
+  while (s.Step()) {
+    GenerationRow r;
+    r.experiment_id = s.Int(0);
+    r.generation = static_cast<int>(s.Int(1));
+    r.best_fitness = s.Real(2);
+    r.mean_fitness = s.Real(3);
+    r.worst_fitness = s.Real(4);
+    r.diversity = s.Real(5);
+    r.evaluations = static_cast<int>(s.Int(6));
+    r.finished_at = s.Text(7);
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace evogait::store

@@ -1,0 +1,185 @@
+#include "evogait/store/store.h"
+
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include "evogait/common/error.h"
+#include "temp_dir.h"
+
+namespace evogait::store {
+namespace {
+
+EvaluationRow Eval(std::int64_t exp, int gen, int ind, double fitness) {
+  EvaluationRow r;
+  r.experiment_id = exp;
+  r.generation = gen;
+  r.individual = ind;
+  for (std::size_t g = 0; g < kGenes; ++g) r.genes[g] = 0.1 * static_cast<double>(g) + 1.0 / 3.0;
+  r.fitness = fitness;
+  r.distance_m = fitness * 10;
+  r.fell = fitness == 0.0;
+  r.worker = "test";
+  return r;
+}
+
+// Reads one integer with the plain sqlite3 API, independently of Store.
+std::int64_t QueryInt(const std::string& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  sqlite3_open(path.c_str(), &db);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr);
+  std::int64_t v = -1;
+  if (sqlite3_step(s) == SQLITE_ROW) v = sqlite3_column_int64(s, 0);
+  sqlite3_finalize(s);
+  sqlite3_close(db);
+  return v;
+}
+
+}  // namespace
+
+// A new file is migrated to the latest version, in WAL mode, with the three tables.
+TEST(Store, MigratesFromEmpty) {
+  TempDir dir;
+  const auto path = dir.File("a.sqlite");
+  auto store = Store::Open(path);
+  EXPECT_EQ(store->SchemaVersion(), Store::LatestSchemaVersion());
+  EXPECT_GE(Store::LatestSchemaVersion(), 2);
+  EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM sqlite_master WHERE type='table' AND name IN "
+                           "('experiments','generations','evaluations')"),
+            3);
+  EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM pragma_journal_mode WHERE journal_mode='wal'"), 1);
+}
+
+// A database left at every earlier version migrates to the latest and keeps its rows.
+TEST(Store, MigratesFromEveryEarlierVersion) {
+  for (int v = 1; v < Store::LatestSchemaVersion(); ++v) {
+    TempDir dir;
+    const auto path = dir.File("old.sqlite");
+    std::int64_t id = 0;
+    {
+      auto old = Store::OpenAtVersion(path, v);
+      EXPECT_EQ(old->SchemaVersion(), v);
+      id = old->CreateExperiment("old", "ga", "{}", 1, 4);
+      ASSERT_TRUE(old->InsertEvaluation(Eval(id, 0, 0, 0.5)));
+    }
+    auto store = Store::Open(path);
+    EXPECT_EQ(store->SchemaVersion(), Store::LatestSchemaVersion());
+    EXPECT_EQ(store->GetExperiment(id)->evaluations_done, 1);
+    EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM sqlite_master WHERE name='evaluations_by_fitness'"), 1);
+  }
+}
+
+// Opening twice is a no-op for the schema; a newer file is refused.
+TEST(Store, ReopenAndNewerSchema) {
+  TempDir dir;
+  const auto path = dir.File("a.sqlite");
+  Store::Open(path);
+  EXPECT_EQ(Store::Open(path)->SchemaVersion(), Store::LatestSchemaVersion());
+  { Store::Open(path); }
+  sqlite3* db = nullptr;
+  sqlite3_open(path.c_str(), &db);
+  sqlite3_exec(db, "PRAGMA user_version = 99", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  try {
+    Store::Open(path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kFailedPrecondition);
+  }
+}
+
+// Experiments: create, read back, status transitions with timestamps, listing by status.
+TEST(Store, ExperimentLifecycle) {
+  TempDir dir;
+  auto store = Store::Open(dir.File("a.sqlite"));
+  const auto a = store->CreateExperiment("first", "ga", R"({"x":1})", 7, 40);
+  const auto b = store->CreateExperiment("second", "cmaes", "{}", 8, 10);
+  auto row = store->GetExperiment(a);
+  ASSERT_TRUE(row);
+  EXPECT_EQ(row->name, "first");
+  EXPECT_EQ(row->status, "queued");
+  EXPECT_EQ(row->config_json, R"({"x":1})");
+  EXPECT_FALSE(row->best_fitness);
+  store->SetStatus(a, "running");
+  EXPECT_FALSE(store->GetExperiment(a)->started_at.empty());
+  store->SetStatus(a, "failed", "boom");
+  row = store->GetExperiment(a);
+  EXPECT_EQ(row->error, "boom");
+  EXPECT_FALSE(row->finished_at.empty());
+  EXPECT_EQ(store->ListExperiments("", 10, 0).front().id, b);
+  EXPECT_EQ(store->ListExperiments("failed", 10, 0).size(), 1u);
+  EXPECT_EQ(store->CountExperiments("queued"), 1);
+  EXPECT_EQ(store->ExperimentsWithStatus({"queued", "failed"}), (std::vector<std::int64_t>{a, b}));
+  EXPECT_THROW(store->SetStatus(a, "paused"), Error);
+  EXPECT_THROW(store->SetStatus(999, "running"), Error);
+  EXPECT_FALSE(store->GetExperiment(999));
+}
+
+// Each (experiment, generation, individual) is stored once; a duplicate changes nothing.
+TEST(Store, EvaluationsAreStoredExactlyOnce) {
+  TempDir dir;
+  const auto path = dir.File("a.sqlite");
+  auto store = Store::Open(path);
+  const auto id = store->CreateExperiment("e", "ga", "{}", 1, 4);
+  EXPECT_TRUE(store->InsertEvaluation(Eval(id, 0, 0, 0.25)));
+  EvaluationRow dup = Eval(id, 0, 0, 0.99);
+  EXPECT_FALSE(store->InsertEvaluation(dup));
+  EXPECT_TRUE(store->InsertEvaluation(Eval(id, 0, 1, 0.5)));
+  EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM evaluations"), 2);
+  const auto gen = store->GenerationEvaluations(id, 0);
+  ASSERT_EQ(gen.size(), 2u);
+  EXPECT_EQ(gen[0].fitness, 0.25);
+  EXPECT_EQ(gen[0].genes[3], 0.1 * 3 + 1.0 / 3.0);  // full double precision
+  EXPECT_EQ(store->Best(id)->individual, 1);
+  EXPECT_EQ(*store->GetExperiment(id)->best_fitness, 0.5);
+}
+
+// A foreign key protects evaluations from pointing at a missing experiment.
+TEST(Store, ForeignKeysAreEnforced) {
+  TempDir dir;
+  auto store = Store::Open(dir.File("a.sqlite"));
+  EXPECT_THROW(store->InsertEvaluation(Eval(42, 0, 0, 0.1)), Error);
+}
+
+// Query filters, sorting and pagination.
+TEST(Store, EvaluationQueries) {
+  TempDir dir;
+  auto store = Store::Open(dir.File("a.sqlite"));
+  const auto id = store->CreateExperiment("e", "ga", "{}", 1, 10);
+  for (int i = 0; i < 10; ++i) store->InsertEvaluation(Eval(id, i / 5, i % 5, i % 3 == 0 ? 0.0 : 0.1 * i));
+  EvaluationQuery q;
+  q.order_by = "fitness";
+  q.descending = true;
+  q.limit = 3;
+  const auto top = store->Evaluations(id, q);
+  ASSERT_EQ(top.size(), 3u);
+  EXPECT_NEAR(top[0].fitness, 0.8, 1e-12);
+  EXPECT_GE(top[1].fitness, top[2].fitness);
+  q.offset = 3;
+  EXPECT_LT(store->Evaluations(id, q)[0].fitness, top[2].fitness + 1e-12);
+  EvaluationQuery fell;
+  fell.fell = true;
+  EXPECT_EQ(store->CountEvaluations(id, fell), 4);
+  EvaluationQuery gen1;
+  gen1.generation = 1;
+  EXPECT_EQ(store->CountEvaluations(id, gen1), 5);
+  EvaluationQuery bad;
+  bad.order_by = "fitness; DROP TABLE evaluations";
+  EXPECT_THROW(store->Evaluations(id, bad), Error);
+}
+
+// Generation rows are idempotent: inserting the same generation twice keeps the first.
+TEST(Store, GenerationsAreIdempotent) {
+  TempDir dir;
+  auto store = Store::Open(dir.File("a.sqlite"));
+  const auto id = store->CreateExperiment("e", "ga", "{}", 1, 10);
+  GenerationRow g{id, 0, 0.9, 0.5, 0.1, 0.2, 5, ""};
+  store->InsertGeneration(g);
+  g.best_fitness = 0.1;
+  store->InsertGeneration(g);
+  const auto gens = store->Generations(id);
+  ASSERT_EQ(gens.size(), 1u);
+  EXPECT_EQ(gens[0].best_fitness, 0.9);
+}
+
+}  // namespace evogait::store
