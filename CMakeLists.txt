@@ -37,7 +37,8 @@ add_library(evogait_urdfdom INTERFACE)
 target_include_directories(evogait_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(evogait_urdfdom INTERFACE ${urdfdom_LIBRARIES})
 
-add_compile_definitions(EVOGAIT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+add_compile_definitions(EVOGAIT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+                        EVOGAIT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 add_subdirectory(libs/common)
 add_subdirectory(libs/robot)

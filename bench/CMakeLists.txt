@@ -1,1 +1,4 @@
-
+find_package(benchmark REQUIRED)
+add_executable(trial_bench trial_bench.cpp)
+target_link_libraries(trial_bench PRIVATE evogait_sim benchmark::benchmark)
+evogait_target_defaults(trial_bench)

@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
 
   auto* bench = app.add_subcommand("bench", "measure trial throughput on one core");
   int trials = 5;
-  std::string bench_genome = std::string(EVOGAIT_MODELS_DIR) + "/../config/genomes/reference.json";
+  std::string bench_genome = std::string(EVOGAIT_CONFIG_DIR) + "/genomes/walking.json";
   bench->add_option("--trials", trials, "number of trials")->check(CLI::Range(1, 10000));
   bench->add_option("--genome", bench_genome, "genome JSON file")->capture_default_str();
 

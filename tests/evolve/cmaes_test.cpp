@@ -128,8 +128,8 @@ TEST(CmaesTest, MeanStartsAtCentre) {
   }
 }
 
-// An optimum in a corner of the box is found: samples beyond a bound are evaluated at the
-// bound, and the search settles there.
+// An optimum in a corner of the box is converged on: samples beyond a bound evaluate like the
+// bound, and the ranking penalty keeps the step size from growing on them instead of shrinking.
 TEST(CmaesTest, FindsOptimumInACorner) {
   OptimizerOptions o;
   o.seed = 4;
@@ -143,11 +143,11 @@ TEST(CmaesTest, FindsOptimumInACorner) {
   Minimise(*opt, corner, 3000);
   int near = 0;
   for (const Point& p : opt->Ask()) near += corner(p) < 1e-6 ? 1 : 0;
-  EXPECT_GE(near, 8);
+  EXPECT_GE(near, 9);
 }
 
-// A phase optimum just across the wrap point (max is min again) is reached by searching across
-// the seam; clipping the phase instead would stall at max with f about 0.057.
+// A phase optimum just across the wrap point (max is min again) is reached: the search crosses
+// the seam from +pi to -pi instead of stalling at the end of the range (f about 0.057 there).
 TEST(CmaesTest, SearchesAcrossPeriodicSeam) {
   SearchSpace space;
   space.dims.push_back({"phase_rad", -std::numbers::pi, std::numbers::pi, 12, true, {}});

@@ -148,10 +148,9 @@ TEST(GaTest, SelectionAloneTakesOver) {
   ga.elitism = 1;
   auto opt = MakeGa(Box(3, -5.12, 5.12), o, ga);
   const auto first = opt->Ask();
-  const Point best = *std::min_element(first.begin(), first.end(), [](const Point& a,
-                                                                       const Point& b) {
-    return Sphere(a) < Sphere(b);
-  });
+  const Point best =
+      *std::min_element(first.begin(), first.end(),
+                        [](const Point& a, const Point& b) { return Sphere(a) < Sphere(b); });
   auto points = first;
   for (int g = 0; g < 40; ++g) {
     const auto previous = points;

@@ -71,8 +71,8 @@ TEST(GridSearchTest, BijectiveForAssortedSizes) {
   for (std::vector<int> levels : std::vector<std::vector<int>>{
            {7, 11, 13}, {1009, 2}, {2}, {2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3}}) {
     SearchSpace space;
-    for (std::size_t d = 0; d < levels.size(); ++d) {
-      space.dims.push_back({testing::Numbered("d", static_cast<std::size_t>(d)), 0.0, 1.0, levels[d], false, {}});
+    for (int d = 0; d < static_cast<int>(levels.size()); ++d) {
+      space.dims.push_back({testing::Numbered("d", d), 0.0, 1.0, levels[d], false, {}});
     }
     OptimizerOptions o;
     o.seed = 2;
@@ -164,8 +164,9 @@ TEST(GridSearchTest, AskAfterExhaustedThrows) {
 TEST(GridSearchTest, HugeGridWorks) {
   SearchSpace space;
   const std::vector<int> levels = {25, 62, 125, 65, 12, 130, 60, 6, 120, 100};
-  for (std::size_t d = 0; d < levels.size(); ++d) {
-    space.dims.push_back({testing::Numbered("g", static_cast<std::size_t>(d)), 0.0, 1.0, levels[d], d == 4 || d == 7, {}});
+  for (int d = 0; d < static_cast<int>(levels.size()); ++d) {
+    const bool phase = d == 4 || d == 7;
+    space.dims.push_back({testing::Numbered("g", d), 0.0, 1.0, levels[d], phase, {}});
   }
   EXPECT_GT(space.GridPointCount(), std::uint64_t{1} << 56);
   OptimizerOptions o;
@@ -186,7 +187,9 @@ TEST(GridSearchTest, HugeGridWorks) {
 // A grid of more than 2^63 points is rejected.
 TEST(GridSearchTest, OverflowThrows) {
   SearchSpace space;
-  for (int d = 0; d < 16; ++d) space.dims.push_back({testing::Numbered("d", static_cast<std::size_t>(d)), 0, 1, 16, false, {}});
+  for (int d = 0; d < 16; ++d) {
+    space.dims.push_back({testing::Numbered("d", d), 0.0, 1.0, 16, false, {}});
+  }
   OptimizerOptions o;
   EXPECT_THROW(MakeGridSearch(space, o), Error);
 }

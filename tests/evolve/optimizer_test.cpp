@@ -35,7 +35,9 @@ double GaitLikeFitness(const Point& x) {
          std::pow(x[3] - 20.0, 2);
 }
 
-double NegGaitLike(const Point& x) { return -GaitLikeFitness(x); }
+double NegGaitLike(const Point& x) {
+  return -GaitLikeFitness(x);
+}
 
 std::unique_ptr<Optimizer> Make(const std::string& algo, const SearchSpace& space,
                                 const OptimizerOptions& options) {

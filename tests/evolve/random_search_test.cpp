@@ -56,7 +56,8 @@ TEST(RandomSearchTest, IgnoresFitness) {
   auto a = MakeRandomSearch(Box(3, 0, 1), o);
   auto b = MakeRandomSearch(Box(3, 0, 1), o);
   const auto seq_a = AskSequence(*a, Sphere, 5);
-  const auto seq_b = AskSequence(*b, [](const Point& x) { return -Sphere(x); }, 5);
+  const auto negated = [](const Point& x) { return -Sphere(x); };
+  const auto seq_b = AskSequence(*b, negated, 5);
   EXPECT_EQ(seq_a, seq_b);
 }
 

@@ -85,6 +85,7 @@ TEST(SearchSpaceTest, ClampClipsAndWraps) {
   EXPECT_EQ(c[0], 60.0);
   EXPECT_NEAR(c[1], -kPi + 0.5, 1e-12);
   EXPECT_EQ(c[2], 2.5);  // Clamp alone does not set fixed genes
+
   EXPECT_EQ(s.Clamp({-1.0, kPi, 1.0})[1], -kPi);  // max is min again
   EXPECT_NEAR(s.Clamp({0.0, -kPi - 0.5, 1.0})[1], kPi - 0.5, 1e-12);
   const Point far = s.Clamp({0.0, 7.0 * kPi + 0.25, 1.0});
@@ -133,9 +134,11 @@ TEST(SearchSpaceTest, FreeDimsAndGridCount) {
 // A grid of more than 2^63 points cannot be indexed; exactly 2^63 can.
 TEST(SearchSpaceTest, GridCountOverflowThrows) {
   SearchSpace s;
-  for (int i = 0; i < 63; ++i) s.dims.push_back({testing::Numbered("b", static_cast<std::size_t>(i)), 0, 1, 2, false, {}});
+  for (int i = 0; i < 63; ++i) {
+    s.dims.push_back({testing::Numbered("b", i), 0.0, 1.0, 2, false, {}});
+  }
   EXPECT_EQ(s.GridPointCount(), std::uint64_t{1} << 63);
-  s.dims.push_back({"one_more", 0, 1, 2, false, {}});
+  s.dims.push_back({"one_more", 0.0, 1.0, 2, false, {}});
   EXPECT_THROW(s.GridPointCount(), Error);
   s.dims.back().fixed = 0.5;  // fixed dimensions are not part of the grid
   EXPECT_EQ(s.GridPointCount(), std::uint64_t{1} << 63);

@@ -18,7 +18,7 @@ namespace evogait::evolve::testing {
 
 // prefix followed by i, e.g. "x3" (built in place: GCC 12 reports a false -Wrestrict for
 // Numbered("x", static_cast<std::size_t>(i))).
-inline std::string Numbered(std::string prefix, std::size_t i) {
+inline std::string Numbered(std::string prefix, int i) {
   prefix += std::to_string(i);
   return prefix;
 }
@@ -27,7 +27,7 @@ inline std::string Numbered(std::string prefix, std::size_t i) {
 inline SearchSpace Box(int n, double lo, double hi, int levels = 11) {
   SearchSpace s;
   for (int i = 0; i < n; ++i) {
-    s.dims.push_back({Numbered("x", static_cast<std::size_t>(i)), lo, hi, levels, false, std::nullopt});
+    s.dims.push_back({Numbered("x", i), lo, hi, levels, false, std::nullopt});
   }
   return s;
 }

@@ -22,7 +22,7 @@ TEST(PhysicsWorld, PlacementTouchesTheGround) {
   w.Place(gait::NeutralPosture());
   EXPECT_NEAR(w.LowestSoleCornerZ(), 0.0, 1e-6);
   const TorsoSample t = w.Torso(0.0);
-  EXPECT_NEAR(t.tilt_rad, 0.0, 1e-9);
+  EXPECT_NEAR(t.tilt_rad, 0.0, 1e-6);
   EXPECT_GT(t.z_m, 0.28);
   EXPECT_LT(t.z_m, 0.34);
 }

@@ -16,7 +16,7 @@ inline std::shared_ptr<const evogait::sim::SimModel> Nao() {
 }
 
 inline evogait::gait::Genome GenomeFile(const std::string& name) {
-  std::ifstream in(std::string(EVOGAIT_MODELS_DIR) + "/../config/genomes/" + name);
+  std::ifstream in(std::string(EVOGAIT_CONFIG_DIR) + "/genomes/" + name);
   std::stringstream ss;
   ss << in.rdbuf();
   return evogait::gait::GenomeFromJson(evogait::ParseJson(ss.str(), name));

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <thread>
 
+#include "evogait/common/error.h"
 #include "sim_test_util.h"
 
 namespace evogait::sim {

@@ -86,7 +86,7 @@ class Cmaes final : public internal::Generational {
 
   void Update(const std::vector<Point>&, const std::vector<double>& fitness) override {
     const auto n = static_cast<double>(free_.size());
-    const std::vector<std::size_t> ranked = internal::RankDescending(PenalisedFitness(fitness));
+    const std::vector<std::size_t> ranked = Rank(fitness);
     // Steps of the mu best, in units of sigma. Injected points did not come from the search
     // distribution; their step is shortened to Mahalanobis length at most sqrt(n) + 2n/(n+2)
     // (Hansen, "Injecting external solutions into CMA-ES", 2011) so one far-away seed cannot
@@ -133,13 +133,13 @@ class Cmaes final : public internal::Generational {
   }
 
  private:
-  // The fitness used for ranking: raw samples outside the box lose fitness in proportion to
+  // Sample indices best first. Raw samples outside the box lose fitness in proportion to
   // their squared distance from it, measured in typical steps sigma^2 tr(C) / n and scaled by
   // the generation's fitness interquartile range (or full range if that is 0). Ties, e.g. among
   // samples clamped onto the same corner, go to the sample nearer the box. Without this every
   // step beyond a bound ranks as well as the bound itself, the selected steps point outwards
   // generation after generation, and step-size adaptation reads that as a reason to grow.
-  std::vector<double> PenalisedFitness(const std::vector<double>& fitness) const {
+  std::vector<std::size_t> Rank(const std::vector<double>& fitness) const {
     const std::size_t count = fitness.size();
     std::vector<double> outside(count, 0.0);
     bool any = false;
@@ -152,7 +152,7 @@ class Cmaes final : public internal::Generational {
       }
       any = any || outside[k] > 0.0;
     }
-    if (!any) return fitness;
+    if (!any) return internal::RankDescending(fitness);
 
     std::vector<double> sorted = fitness;
     std::sort(sorted.begin(), sorted.end());
@@ -162,8 +162,7 @@ class Cmaes final : public internal::Generational {
     double scale = at(0.75) - at(0.25);
     if (!(scale > 0.0)) scale = sorted.back() - sorted.front();
     const double step2 = sigma_ * sigma_ * c_.trace() / static_cast<double>(free_.size());
-    // The penalty is bounded by scale * 1e6 so huge sigma or distance cannot overflow, and the
-    // tie-break term, far below any fitness difference, orders equal fitness by distance.
+    // At most 1e6 typical steps of penalty, so the key stays finite however far a sample is.
     std::vector<double> key(count);
     for (std::size_t k = 0; k < count; ++k) {
       const double steps = std::min(outside[k] / step2, 1e6);
@@ -173,12 +172,9 @@ class Cmaes final : public internal::Generational {
     for (std::size_t k = 0; k < count; ++k) order[k] = k;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       if (key[a] != key[b]) return key[a] > key[b];
-      return outside[a] < outside[b];
+      return outside[a] < outside[b];  // stable_sort keeps the smaller index on a full tie
     });
-    // Re-express the order as descending values so RankDescending reproduces it exactly.
-    std::vector<double> rank_value(count);
-    for (std::size_t r = 0; r < count; ++r) rank_value[order[r]] = -static_cast<double>(r);
-    return rank_value;
+    return order;
   }
 
   // C = B D^2 B^T, with the eigenvalues floored so that D stays invertible.

@@ -41,8 +41,7 @@ class Generational : public Optimizer {
 };
 
 // options.initial_points in the emitted form (clamped, fixed genes set, snapped if asked).
-std::vector<Point> RepairedInitialPoints(const SearchSpace& space,
-                                         const OptimizerOptions& options);
+std::vector<Point> RepairedInitialPoints(const SearchSpace& space, const OptimizerOptions& options);
 
 // A point uniform in the box, or uniform over each free gene's grid values if `snap`. Draws
 // one engine output per free dimension (more only on the rare rejection in UniformIndex).

@@ -61,9 +61,9 @@ void OptimizerOptions::Validate(const SearchSpace& space) const {
 
 void GaOptions::Validate(int population_size) const {
   if (tournament_size < 1 || tournament_size > population_size) {
-    ThrowInvalid("ga.tournament_size: must be in [1, population_size = " +
-                 std::to_string(population_size) + "] (got " + std::to_string(tournament_size) +
-                 ")");
+    ThrowInvalid(
+        "ga.tournament_size: must be in [1, population_size = " + std::to_string(population_size) +
+        "] (got " + std::to_string(tournament_size) + ")");
   }
   if (!(crossover_rate >= 0.0 && crossover_rate <= 1.0)) {
     ThrowInvalid("ga.crossover_rate: must be in [0, 1]");
@@ -78,8 +78,8 @@ void GaOptions::Validate(int population_size) const {
     ThrowInvalid("ga.mutation_sigma: must be a finite number >= 0");
   }
   if (elitism < 0 || elitism >= population_size) {
-    ThrowInvalid("ga.elitism: must be in [0, population_size = " +
-                 std::to_string(population_size) + ") (got " + std::to_string(elitism) + ")");
+    ThrowInvalid("ga.elitism: must be in [0, population_size = " + std::to_string(population_size) +
+                 ") (got " + std::to_string(elitism) + ")");
   }
 }
 
@@ -97,8 +97,8 @@ GenerationStats Summarise(const SearchSpace& space, int generation,
   s.generation = generation;
   s.best = *std::max_element(fitness.begin(), fitness.end());
   s.worst = *std::min_element(fitness.begin(), fitness.end());
-  s.mean = std::accumulate(fitness.begin(), fitness.end(), 0.0) /
-           static_cast<double>(fitness.size());
+  s.mean =
+      std::accumulate(fitness.begin(), fitness.end(), 0.0) / static_cast<double>(fitness.size());
 
   std::vector<std::vector<double>> unit;
   unit.reserve(points.size());
@@ -167,8 +167,8 @@ Point UniformPoint(const SearchSpace& space, Rng& rng, bool snap) {
     if (dim.fixed) {
       x[d] = *dim.fixed;
     } else if (snap) {
-      x[d] = space.Level(d, static_cast<long long>(
-                                UniformIndex(rng, static_cast<std::uint64_t>(dim.levels))));
+      x[d] = space.Level(
+          d, static_cast<long long>(UniformIndex(rng, static_cast<std::uint64_t>(dim.levels))));
     } else {
       x[d] = Uniform(rng, dim.min, dim.max);
     }

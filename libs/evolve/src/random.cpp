@@ -6,9 +6,13 @@
 
 namespace evogait::evolve {
 
-double Uniform01(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double Uniform01(Rng& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
-double Uniform(Rng& rng, double lo, double hi) { return lo + (hi - lo) * Uniform01(rng); }
+double Uniform(Rng& rng, double lo, double hi) {
+  return lo + (hi - lo) * Uniform01(rng);
+}
 
 double Normal(Rng& rng) {
   const double u1 = 1.0 - Uniform01(rng);  // (0, 1]
@@ -25,6 +29,8 @@ std::uint64_t UniformIndex(Rng& rng, std::uint64_t n) {
   }
 }
 
-bool Bernoulli(Rng& rng, double p) { return Uniform01(rng) < p; }
+bool Bernoulli(Rng& rng, double p) {
+  return Uniform01(rng) < p;
+}
 
 }  // namespace evogait::evolve

@@ -57,8 +57,8 @@ void SearchSpace::Validate() const {
     if (dim.fixed) {
       const double f = *dim.fixed;
       if (!std::isfinite(f)) ThrowInvalid(dim.name + ".fixed: must be finite");
-      const bool inside = dim.periodic ? (f >= dim.min && f < dim.max)
-                                       : (f >= dim.min && f <= dim.max);
+      const bool inside =
+          dim.periodic ? (f >= dim.min && f < dim.max) : (f >= dim.min && f <= dim.max);
       if (!inside) {
         ThrowInvalid(dim.name + ".fixed: " + std::to_string(f) + " is outside [" +
                      std::to_string(dim.min) + ", " + std::to_string(dim.max) +

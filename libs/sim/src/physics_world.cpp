@@ -177,7 +177,11 @@ void PhysicsWorld::Impl::Build() {
     const bool foot = i == model.left_sole().body || i == model.right_sole().body;
     col->setFriction(btScalar(foot ? physics.foot_friction : physics.body_friction));
     col->setRestitution(0);
-    world.addCollisionObject(col.get(), kRobotGroup, kGroundGroup);
+    // Only the soles touch the ground. A trial ends at a fall (torso low or tilted) before any
+    // other part would touch it, and without knee or hand contacts an optimiser cannot exploit
+    // kneeling. The other colliders stay in the world with an empty mask: Bullet assigns motor
+    // constraints to islands through their links' colliders, so every moving body keeps one.
+    world.addCollisionObject(col.get(), kRobotGroup, foot ? kGroundGroup : 0);
     if (i == 0) {
       body->setBaseCollider(col.get());
     } else {
@@ -265,8 +269,11 @@ Eigen::Isometry3d PhysicsWorld::TorsoPose() const {
 
 TorsoSample PhysicsWorld::Torso(double gait_time_s) const {
   const Eigen::Isometry3d t = TorsoPose();
-  const double cos_tilt = std::clamp(t.linear()(2, 2), -1.0, 1.0);
-  return {gait_time_s, t.translation().x(), t.translation().y(), t.translation().z(), std::acos(cos_tilt)};
+  // Angle between the torso's z axis and the vertical; atan2 stays accurate near zero, where
+  // acos of a float-rounded cosine would not.
+  const Eigen::Vector3d z = t.linear().col(2);
+  const double tilt = std::atan2(std::hypot(z.x(), z.y()), z.z());
+  return {gait_time_s, t.translation().x(), t.translation().y(), t.translation().z(), tilt};
 }
 
 gait::LegTargets PhysicsWorld::JointAngles() const {

@@ -130,11 +130,20 @@ struct GaOptions {
 //   C       <- (1 - c_1 - c_mu + (1 - h_sigma) c_1 c_c (2 - c_c)) C
 //              + c_1 p_c p_c^T + c_mu sum_i w_i y_i y_i^T
 //   sigma   <- sigma exp((c_sigma / d_sigma) (|p_sigma| / E|N(0,I)| - 1))
-// The search runs in unit space over the free dimensions. Candidates outside [0, 1] are
-// clamped (periodic dimensions wrapped) and snapped if snap_to_levels only for evaluation; the
-// update uses the raw samples, so the distribution is not distorted by the box. After each
-// update the mean is projected back into [0, 1] (periodic dimensions: wrapped), so a fitness
-// that keeps rising towards a bound cannot drag the mean away from the box.
+// The search runs in unit space over the free dimensions, starting from C = I. Candidates
+// outside [0, 1] are clamped (periodic dimensions wrapped) and snapped if snap_to_levels only
+// for evaluation; the update uses the raw samples, so the distribution is not distorted by the
+// box. Boundary handling (after the tutorial's appendix on box constraints), needed because a
+// raw sample beyond a bound evaluates exactly like the bound:
+//   * for the ranking only, a sample outside the box loses s |x - clamp(x)|^2 / (sigma^2 tr C / n)
+//     fitness, s the generation's fitness interquartile range (full range if that is 0); on
+//     a tie the sample nearer the box ranks first. Without it the selected steps keep pointing
+//     out of the box and the step size grows instead of converging on an optimum at a bound.
+//   * after each update the mean is projected back into [0, 1] (periodic dimensions: wrapped).
+// initial_points are injected with their steps shortened to Mahalanobis length at most
+// sqrt(n) + 2n / (n + 2) (Hansen, "Injecting external solutions into CMA-ES", 2011). C is
+// eigendecomposed every generation (n is about ten), its eigenvalues floored at 1e-20 times the
+// largest, and sigma kept in [1e-20, 10].
 struct CmaesOptions {
   double initial_sigma = 0.3;  // in unit space
 
@@ -152,17 +161,22 @@ std::unique_ptr<Optimizer> MakeCmaes(const SearchSpace& space, const OptimizerOp
 std::unique_ptr<Optimizer> MakeRandomSearch(const SearchSpace& space,
                                             const OptimizerOptions& options);
 // The paper's brute force: every grid point of the free dimensions exactly once, in a seeded
-// pseudo-random order. The grid is indexed in mixed radix (first free dimension least
-// significant), and index i of the order is P(i) where P is a bijection of [0, N) built from a
-// keyed 4-round Feistel network on 2h bits (2^2h >= N) with cycle walking: apply the network
-// until the value falls below N. Needs N <= 2^63; the last Ask() may be short.
+// pseudo-random order, so that stopping early still samples the whole space evenly. The grid is
+// indexed in mixed radix (first free dimension least significant), and the i-th point asked is
+// the one with index P(i), P a bijection of [0, N) drawn from the seed: a balanced Feistel
+// network on 2h bits (2^2h >= N, so at most about 4N values) with six rounds keyed from the
+// engine and the splitmix64 finaliser as round function, restricted to [0, N) by cycle walking
+// (apply it again while the value is >= N). An affine map a k + b mod N would be cheaper but
+// walks the grid in a visible lattice. N must be at most 2^63 (the ten genes of gait::GeneSpecs
+// give about 2^56.2); the last Ask() may be short, and Ask() once Exhausted() throws
+// Error(kFailedPrecondition).
 std::unique_ptr<Optimizer> MakeGridSearch(const SearchSpace& space,
                                           const OptimizerOptions& options);
 
 // One line of the per-generation log, as data.
 struct GenerationStats {
   int generation = 0;
-  double best = 0.0;   // largest fitness
+  double best = 0.0;  // largest fitness
   double mean = 0.0;
   double worst = 0.0;  // smallest fitness
   // Mean over the free dimensions of the population standard deviation (divisor n) in unit

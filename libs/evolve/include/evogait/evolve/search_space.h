@@ -36,8 +36,8 @@ struct Dimension {
   std::string name;  // e.g. "hip_pitch_amplitude_deg"; names the dimension in error messages
   double min = 0.0;
   double max = 1.0;
-  int levels = 2;         // number of grid values (>= 2)
-  bool periodic = false;  // a phase: max is the same as min, the grid excludes max
+  int levels = 2;               // number of grid values (>= 2)
+  bool periodic = false;        // a phase: max is the same as min, the grid excludes max
   std::optional<double> fixed;  // if set, the gene never changes
 };
 

@@ -1,0 +1,63 @@
+// Trial throughput: physics steps per second and real-time factor (simulated seconds per wall
+// second) of whole trials, one trial per iteration, on one thread and on several at once.
+// Run: build/bin/trial_bench [--benchmark_filter=...]. Figures go in docs/benchmarks.md.
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "evogait/common/json_fields.h"
+#include "evogait/gait/genome.h"
+#include "evogait/sim/trial.h"
+
+namespace {
+
+using evogait::sim::SimModel;
+using evogait::sim::TrialOptions;
+
+const SimModel& Nao() {
+  static const auto model = SimModel::LoadFile(SimModel::DefaultUrdfPath());
+  return *model;
+}
+
+evogait::gait::Genome Genome(const std::string& name) {
+  std::ifstream in(std::string(EVOGAIT_CONFIG_DIR) + "/genomes/" + name);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return evogait::gait::GenomeFromJson(evogait::ParseJson(ss.str(), name));
+}
+
+void RunTrials(benchmark::State& state, const std::string& genome, TrialOptions options) {
+  const auto g = Genome(genome);
+  double sim_s = 0.0;
+  double steps = 0.0;
+  for (auto _ : state) {
+    const auto r = evogait::sim::EvaluateGait(Nao(), g, options);
+    sim_s += r.sim_time_s;
+    steps += static_cast<double>(r.physics_steps);
+    benchmark::DoNotOptimize(r.fitness);
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
+}
+
+void BM_WalkingTrial(benchmark::State& state) {
+  TrialOptions o;
+  o.physics.time_step_s = static_cast<double>(state.range(0)) * 1e-3;
+  o.physics.solver_iterations = static_cast<int>(state.range(1));
+  RunTrials(state, "walking.json", o);
+}
+BENCHMARK(BM_WalkingTrial)->ArgNames({"step_ms", "iterations"})->Args({2, 10})->Args({1, 10})->Args({2, 5})->Args({2, 20})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_StandingTrial(benchmark::State& state) { RunTrials(state, "standing.json", TrialOptions{}); }
+BENCHMARK(BM_StandingTrial)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Several trials at once on separate threads sharing one model (throughput per process).
+void BM_WalkingTrialThreads(benchmark::State& state) { RunTrials(state, "walking.json", TrialOptions{}); }
+BENCHMARK(BM_WalkingTrialThreads)->ThreadRange(1, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
