@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
 
   auto* eval = app.add_subcommand("evaluate", "evaluate one genome and print its indicators as JSON");
   std::string genome_path, options_path, record_path;
-  double duration_s = -1.0;
-  long long seed = -1;
+  double duration_s = 10.0;
+  long long seed = 0;
   eval->add_option("--genome", genome_path, "genome JSON file")->required();
   eval->add_option("--duration", duration_s, "gait time in seconds (default 10)");
   eval->add_option("--seed", seed, "seed for the trial's random choices");
@@ -82,8 +82,11 @@ int main(int argc, char** argv) {
         const auto j = evogait::ParseJson(ReadFile(options_path, "options"), "options " + options_path);
         options = evogait::sim::TrialOptionsFromJson(j, "trial");
       }
-      if (duration_s >= 0.0) options.duration_s = duration_s;
-      if (seed >= 0) options.seed = static_cast<std::uint64_t>(seed);
+      if (eval->count("--duration") > 0) options.duration_s = duration_s;
+      if (eval->count("--seed") > 0) {
+        if (seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
+        options.seed = static_cast<std::uint64_t>(seed);
+      }
       evogait::sim::Validate(options);
       evogait::sim::Trajectory trajectory;
       const auto result =

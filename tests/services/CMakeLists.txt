@@ -1,1 +1,3 @@
-
+evogait_add_test(sim_cli_tests SOURCES sim_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(sim_cli_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")
+add_dependencies(sim_cli_tests evogait-sim)

@@ -66,6 +66,7 @@ class Cmaes final : public internal::Generational {
   std::string_view name() const override { return "cmaes"; }
 
  protected:
+  // lambda samples of N(m, sigma^2 C), after the injected initial_points in generation 0.
   std::vector<Point> Generate() override {
     samples_.clear();
     std::vector<Point> pop;
@@ -84,6 +85,7 @@ class Cmaes final : public internal::Generational {
     return pop;
   }
 
+  // One CMA-ES update from the ranked raw samples (the equations in optimizer.h).
   void Update(const std::vector<Point>&, const std::vector<double>& fitness) override {
     const auto n = static_cast<double>(free_.size());
     const std::vector<std::size_t> ranked = Rank(fitness);

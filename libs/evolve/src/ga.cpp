@@ -22,10 +22,12 @@ class Ga final : public internal::Generational {
   std::string_view name() const override { return "ga"; }
 
  protected:
+  // The first population until a generation has been told, then the next from the last one.
   std::vector<Point> Generate() override {
     return parents_.empty() ? FirstPopulation() : NextPopulation();
   }
 
+  // Keeps the told generation as the parents of the next.
   void Update(const std::vector<Point>& points, const std::vector<double>& fitness) override {
     parents_ = points;
     fitness_ = fitness;

@@ -78,6 +78,7 @@ class GridSearch final : public internal::Generational {
   bool Exhausted() const override { return asked_ >= count_; }
 
  protected:
+  // The next population_size grid points of the order (initial_points first).
   std::vector<Point> Generate() override {
     if (Exhausted()) {
       throw Error(ErrorCode::kFailedPrecondition, "grid search: every grid point has been asked");
@@ -95,6 +96,7 @@ class GridSearch final : public internal::Generational {
     return pop;
   }
 
+  // The order does not depend on fitness.
   void Update(const std::vector<Point>&, const std::vector<double>&) override {}
 
  private:

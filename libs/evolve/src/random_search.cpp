@@ -15,6 +15,7 @@ class RandomSearch final : public internal::Generational {
   std::string_view name() const override { return "random"; }
 
  protected:
+  // Uniform points (after the initial_points in generation 0).
   std::vector<Point> Generate() override {
     std::vector<Point> pop;
     if (generation() == 0) pop = internal::RepairedInitialPoints(space(), options());
@@ -24,6 +25,7 @@ class RandomSearch final : public internal::Generational {
     return pop;
   }
 
+  // Nothing to learn.
   void Update(const std::vector<Point>&, const std::vector<double>&) override {}
 };
 

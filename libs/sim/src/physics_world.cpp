@@ -9,6 +9,9 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <Eigen/Eigenvalues>
+#include <string>
+
+#include "evogait/common/error.h"
 #include <btBulletDynamicsCommon.h>
 
 namespace evogait::sim {
@@ -190,6 +193,18 @@ void PhysicsWorld::Impl::Build() {
     colliders.push_back(std::move(col));
   }
 
+  // A motor is solved only if its link or the link's parent has a collider (see above).
+  for (int i = 1; i <= links; ++i) {
+    const int parent = bodies[static_cast<std::size_t>(i)].parent;
+    const bool has = body->getLink(i - 1).m_collider != nullptr ||
+                     (parent == 0 ? body->getBaseCollider() != nullptr
+                                  : body->getLink(parent - 1).m_collider != nullptr);
+    if (!has) {
+      throw Error(ErrorCode::kInvalidArgument,
+                  "robot model: body " + bodies[static_cast<std::size_t>(i)].name +
+                      " and its parent have no collision geometry; its motor would not be solved");
+    }
+  }
   targets.assign(bodies.size(), 0.0);
   motors.resize(static_cast<std::size_t>(links));
   for (int i = 1; i <= links; ++i) {

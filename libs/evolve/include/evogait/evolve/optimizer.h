@@ -114,8 +114,8 @@ struct GaOptions {
 // CMA-ES, (mu/mu_w, lambda) with rank-one and rank-mu updates and cumulative step-size
 // adaptation, as in N. Hansen, "The CMA Evolution Strategy: A Tutorial" (2016), with its
 // default parameters. n = number of free dimensions, lambda = population_size,
-// mu = floor(lambda / 2), weights w_i ∝ ln((lambda + 1) / 2) - ln i for i = 1..mu (sum 1),
-// mu_eff = 1 / sum w_i^2, and
+// mu = floor(lambda / 2), weights w_i = ln((lambda + 1) / 2) - ln i for i = 1..mu normalised to
+// sum 1, mu_eff = 1 / sum w_i^2, E|N(0,I)| ~ sqrt(n) (1 - 1 / (4n) + 1 / (21 n^2)), and
 //   c_sigma = (mu_eff + 2) / (n + mu_eff + 5)
 //   d_sigma = 1 + 2 max(0, sqrt((mu_eff - 1) / (n + 1)) - 1) + c_sigma
 //   c_c     = (4 + mu_eff / n) / (n + 4 + 2 mu_eff / n)

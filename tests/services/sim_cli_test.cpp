@@ -1,0 +1,88 @@
+// evogait-sim as a user runs it: a real process, its stdout JSON, its errors and exit codes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "process_util.h"
+
+namespace {
+
+const std::string kGenomes = std::string(EVOGAIT_CONFIG_DIR) + "/genomes/";
+
+std::string Sim() { return BinDir() + "/evogait-sim"; }
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Checks a failure: non-zero exit, one line on stderr that mentions `needle`, nothing on stdout.
+void ExpectOneLineError(const RunResult& r, const std::string& needle) {
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+}  // namespace
+
+// evaluate prints one JSON object with every promised indicator.
+TEST(SimCli, EvaluatePrintsIndicators) {
+  const RunResult r = RunCommand(Sim() + " evaluate --genome " + kGenomes + "walking.json --duration 2 --seed 3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"distance_m", "speed_mps", "lateral_deviation_m", "accumulated_deviation_m",
+                        "fell", "fall_time_s", "sim_time_s", "fitness"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_NEAR(j["sim_time_s"].get<double>(), 3.0, 1e-6);
+  EXPECT_FALSE(j["fell"].get<bool>());
+}
+
+// The same command twice prints byte-identical output.
+TEST(SimCli, EvaluateIsDeterministic) {
+  const std::string cmd = Sim() + " evaluate --genome " + kGenomes + "walking.json --duration 2";
+  EXPECT_EQ(RunCommand(cmd).out, RunCommand(cmd).out);
+}
+
+// --record writes a replayable trajectory file.
+TEST(SimCli, RecordWritesTrajectory) {
+  const std::string path = (std::filesystem::temp_directory_path() / "evogait-cli-record.json").string();
+  const RunResult r = RunCommand(Sim() + " evaluate --genome " + kGenomes + "walking.json --duration 1 --record " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto t = nlohmann::json::parse(ReadAll(path));
+  EXPECT_EQ(t["joint_names"].size(), 12u);
+  EXPECT_EQ(t["frames"].size(), 101u);  // 2 s at 50 Hz plus the initial frame
+  std::filesystem::remove(path);
+}
+
+// Bad input: a one-line error naming the problem and a non-zero exit, never a crash.
+TEST(SimCli, BadInputGivesOneLineErrors) {
+  ExpectOneLineError(RunCommand(Sim() + " evaluate --genome /nonexistent/genome.json"), "cannot open");
+  ExpectOneLineError(RunCommand(Sim() + " evaluate --genome " + WriteTemp("evogait-bad1.json", "{\"frequency_hz\": ")),
+                     "malformed JSON");
+  std::string g = ReadAll(kGenomes + "walking.json");
+  ExpectOneLineError(RunCommand(Sim() + " evaluate --genome " +
+                         WriteTemp("evogait-bad2.json", g.replace(g.find('{'), 1, "{\"toe_deg\": 1, "))),
+                     "toe_deg: unknown field");
+  g = ReadAll(kGenomes + "walking.json");
+  const auto pos = g.find("\"swing_amplitude\": 50.0");
+  ASSERT_NE(pos, std::string::npos);
+  ExpectOneLineError(
+      RunCommand(Sim() + " evaluate --genome " +
+          WriteTemp("evogait-bad3.json", g.replace(pos, 23, "\"swing_amplitude\": 500"))),
+      "swing_amplitude");
+  ExpectOneLineError(RunCommand(Sim() + " evaluate --genome " + kGenomes + "walking.json --duration -4"),
+                     "duration_s");
+}
+
+// bench prints its figures as JSON.
+TEST(SimCli, BenchPrintsThroughput) {
+  const RunResult r = RunCommand(Sim() + " bench --trials 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["steps_per_second"].get<double>(), 0.0);
+  EXPECT_GT(j["real_time_factor"].get<double>(), 0.0);
+  EXPECT_EQ(j["physics_steps"].get<int>(), 5500);
+}
