@@ -46,6 +46,7 @@ add_subdirectory(libs/gait)
 add_subdirectory(libs/sim)
 add_subdirectory(libs/evolve)
 add_subdirectory(libs/store)
+add_subdirectory(libs/experiment)
 add_subdirectory(services/simulator)
 add_subdirectory(services/evolution)
 

@@ -1,0 +1,55 @@
+// Where trials run. The experiment runner hands a batch of jobs to an Evaluator and gets each
+// outcome back as soon as it is ready; the in-process LocalEvaluator runs them on a thread pool,
+// the distributed one sends them to simulator workers.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "evogait/gait/genome.h"
+#include "evogait/sim/options.h"
+#include "evogait/sim/sim_model.h"
+#include "evogait/sim/trial.h"
+
+namespace evogait::experiment {
+
+struct EvaluationJob {
+  int generation = 0;
+  int individual = 0;
+  gait::Genome genome;
+  sim::TrialOptions options;
+};
+
+struct EvaluationOutcome {
+  sim::TrialResult result;
+  double wall_time_s = 0.0;
+  std::string worker;
+};
+
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  // Runs every job and calls on_done(index, outcome) once per job, never concurrently, in any
+  // order; returns when all are done. If on_done throws, no further callbacks are made and the
+  // exception is rethrown after the jobs in flight finish.
+  virtual void Evaluate(const std::vector<EvaluationJob>& jobs,
+                        const std::function<void(std::size_t, const EvaluationOutcome&)>& on_done) = 0;
+};
+
+// Trials on `threads` threads of this process, sharing one model.
+class LocalEvaluator : public Evaluator {
+ public:
+  LocalEvaluator(std::shared_ptr<const sim::SimModel> model, int threads, std::string worker_name);
+  void Evaluate(const std::vector<EvaluationJob>& jobs,
+                const std::function<void(std::size_t, const EvaluationOutcome&)>& on_done) override;
+
+ private:
+  std::shared_ptr<const sim::SimModel> model_;
+  int threads_;
+  std::string worker_;
+};
+
+}  // namespace evogait::experiment

@@ -1,0 +1,72 @@
+// An experiment: which optimiser searches the gait genome, with what budget and seed, and how
+// each genome is tried. One JSON document, validated with messages that name the field:
+//
+//   {"name": "demo", "algorithm": "ga", "population_size": 20, "generations": 10, "seed": 7,
+//    "ga": {"tournament_size": 3, "crossover_rate": 0.9, "mutation_rate": 0.1, "elitism": 2},
+//    "fitness": {"preset": "paper"}, "trial": {"duration_s": 10}}
+//
+// Optional: "cmaes": {"initial_sigma"}, "fixed_genes": {"frequency_hz": 1.0} (the paper fixes
+// the frequency), "snap_to_levels": true (the paper's discretised genome), "initial":
+// "uniform" | "stance" (the first population drawn around the neutral standing stance),
+// "initial_genomes": [genome, ...] (e.g. the best of an earlier experiment), "initial_spread".
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "evogait/evolve/optimizer.h"
+#include "evogait/gait/genome.h"
+#include "evogait/sim/options.h"
+
+namespace evogait::experiment {
+
+// Limits that protect the machine from a runaway submission.
+inline constexpr int kMaxPopulation = 1000;
+inline constexpr int kMaxGenerations = 10000;
+inline constexpr long long kMaxEvaluations = 200000;
+inline constexpr double kMaxTrialDurationS = 60.0;
+
+struct ExperimentConfig {
+  std::string name = "experiment";
+  std::string algorithm = "ga";  // ga, cmaes, random, grid
+  int population_size = 20;
+  int generations = 10;
+  std::uint64_t seed = 0;
+  evolve::GaOptions ga;
+  evolve::CmaesOptions cmaes;
+  bool snap_to_levels = false;
+  std::map<std::string, double> fixed_genes;
+  std::string initial = "uniform";  // uniform, stance
+  std::vector<gait::Genome> initial_genomes;
+  double initial_spread = 0.1;
+  sim::TrialOptions trial;  // trial.fitness holds the "fitness" section
+
+  // Upper bound of evaluations: population x generations (the grid may have fewer points).
+  long long EvaluationsTotal() const;
+};
+
+// Parses and validates; throws Error(kInvalidArgument) naming the field.
+ExperimentConfig ExperimentConfigFromJson(const nlohmann::json& j);
+void Validate(const ExperimentConfig& c);
+nlohmann::json ToJson(const ExperimentConfig& c);
+
+// The Table I genome as a search space, with the configured genes fixed.
+evolve::SearchSpace MakeSearchSpace(const ExperimentConfig& c);
+std::unique_ptr<evolve::Optimizer> MakeOptimizer(const ExperimentConfig& c);
+
+// Evaluations the experiment will run: population x generations, or fewer for a grid smaller
+// than that.
+long long PlannedEvaluations(const ExperimentConfig& c);
+
+// The neutral standing stance as a genome: amplitudes 0, offsets of the neutral posture.
+gait::Genome StanceGenome();
+
+// Seed of the trial of one individual: a SplitMix64 hash of the experiment seed, generation
+// and index, so trials are reproducible and independent of evaluation order.
+std::uint64_t TrialSeed(std::uint64_t experiment_seed, int generation, int individual);
+
+}  // namespace evogait::experiment

@@ -1,0 +1,218 @@
+#include "evogait/experiment/experiment_config.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "evogait/common/error.h"
+#include "evogait/common/json_fields.h"
+
+namespace evogait::experiment {
+namespace {
+
+int ReadInt(const nlohmann::json& j, const char* key, const std::string& path, int value, int lo, int hi) {
+  long long v = value;
+  ReadOptionalInt(j, key, path, v);
+  if (v < lo || v > hi)
+    ThrowInvalid(JoinPath(path, key) + ": must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+long long ExperimentConfig::EvaluationsTotal() const {
+  return static_cast<long long>(population_size) * generations;
+}
+
+gait::Genome StanceGenome() {
+  gait::Genome g;  // the defaults are the neutral posture with zero amplitudes
+  return g;
+}
+
+std::uint64_t TrialSeed(std::uint64_t experiment_seed, int generation, int individual) {
+  std::uint64_t z = experiment_seed ^ (static_cast<std::uint64_t>(generation) << 32) ^
+                    static_cast<std::uint64_t>(static_cast<std::uint32_t>(individual));
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+void Validate(const ExperimentConfig& c) {
+  if (c.name.empty() || c.name.size() > 200) ThrowInvalid("name: must be 1 to 200 characters");
+  if (c.algorithm != "ga" && c.algorithm != "cmaes" && c.algorithm != "random" && c.algorithm != "grid")
+    ThrowInvalid("algorithm: \"" + c.algorithm + "\" is not one of ga, cmaes, random, grid");
+  if (c.population_size < 1 || c.population_size > kMaxPopulation)
+    ThrowInvalid("population_size: must be in [1, " + std::to_string(kMaxPopulation) + "]");
+  if (c.generations < 1 || c.generations > kMaxGenerations)
+    ThrowInvalid("generations: must be in [1, " + std::to_string(kMaxGenerations) + "]");
+  if (c.EvaluationsTotal() > kMaxEvaluations)
+    ThrowInvalid("population_size x generations: " + std::to_string(c.EvaluationsTotal()) +
+                 " evaluations exceed the limit of " + std::to_string(kMaxEvaluations));
+  if (c.initial != "uniform" && c.initial != "stance")
+    ThrowInvalid("initial: \"" + c.initial + "\" is not one of uniform, stance");
+  if (!(c.initial_spread > 0.0 && c.initial_spread <= 1.0)) ThrowInvalid("initial_spread: must be in (0, 1]");
+  if (c.algorithm == "ga") {
+    try {
+      c.ga.Validate(c.population_size);
+    } catch (const Error& e) {
+      throw Error(e.code(), std::string(e.what()).rfind("ga.", 0) == 0 ? e.what() : "ga." + std::string(e.what()));
+    }
+  }
+  if (c.algorithm == "cmaes") {
+    try {
+      c.cmaes.Validate();
+    } catch (const Error& e) {
+      throw Error(e.code(), std::string(e.what()).rfind("cmaes.", 0) == 0 ? e.what() : "cmaes." + std::string(e.what()));
+    }
+    if (c.population_size < 2) ThrowInvalid("population_size: cmaes needs at least 2");
+  }
+  for (const auto& [key, value] : c.fixed_genes) {
+    const auto& specs = gait::GeneSpecs();
+    auto it = std::find_if(specs.begin(), specs.end(), [&](const gait::GeneSpec& s) { return s.key == key; });
+    if (it == specs.end()) ThrowInvalid("fixed_genes." + key + ": unknown gene");
+    if (!std::isfinite(value) || value < it->min || value > it->max)
+      ThrowInvalid("fixed_genes." + key + ": outside [" + std::to_string(it->min) + ", " + std::to_string(it->max) + "]");
+  }
+  if (static_cast<int>(c.initial_genomes.size()) > c.population_size)
+    ThrowInvalid("initial_genomes: more genomes than population_size");
+  for (std::size_t i = 0; i < c.initial_genomes.size(); ++i) {
+    try {
+      gait::Validate(c.initial_genomes[i]);
+    } catch (const Error& e) {
+      throw Error(e.code(), "initial_genomes[" + std::to_string(i) + "]." + e.what());
+    }
+  }
+  sim::Validate(c.trial);
+  if (c.trial.duration_s > kMaxTrialDurationS)
+    ThrowInvalid("trial.duration_s: at most " + std::to_string(static_cast<int>(kMaxTrialDurationS)) + " s per trial");
+}
+
+ExperimentConfig ExperimentConfigFromJson(const nlohmann::json& j) {
+  RequireObjectWithKeys(j, "",
+                        {"name", "algorithm", "population_size", "generations", "seed", "ga", "cmaes",
+                         "fitness", "trial", "fixed_genes", "snap_to_levels", "initial",
+                         "initial_genomes", "initial_spread"});
+  ExperimentConfig c;
+  ReadOptionalString(j, "name", "", c.name);
+  ReadOptionalString(j, "algorithm", "", c.algorithm);
+  c.population_size = ReadInt(j, "population_size", "", c.population_size, 1, kMaxPopulation);
+  c.generations = ReadInt(j, "generations", "", c.generations, 1, kMaxGenerations);
+  long long seed = 0;
+  ReadOptionalInt(j, "seed", "", seed);
+  if (seed < 0) ThrowInvalid("seed: must be >= 0");
+  c.seed = static_cast<std::uint64_t>(seed);
+  if (j.contains("ga")) {
+    const auto& g = j["ga"];
+    RequireObjectWithKeys(g, "ga", {"tournament_size", "crossover_rate", "crossover", "mutation_rate", "mutation_sigma", "elitism"});
+    c.ga.tournament_size = ReadInt(g, "tournament_size", "ga", c.ga.tournament_size, 1, kMaxPopulation);
+    ReadOptionalNumber(g, "crossover_rate", "ga", c.ga.crossover_rate);
+    ReadOptionalString(g, "crossover", "ga", c.ga.crossover);
+    ReadOptionalNumber(g, "mutation_rate", "ga", c.ga.mutation_rate);
+    ReadOptionalNumber(g, "mutation_sigma", "ga", c.ga.mutation_sigma);
+    c.ga.elitism = ReadInt(g, "elitism", "ga", c.ga.elitism, 0, kMaxPopulation);
+  }
+  if (j.contains("cmaes")) {
+    RequireObjectWithKeys(j["cmaes"], "cmaes", {"initial_sigma"});
+    ReadOptionalNumber(j["cmaes"], "initial_sigma", "cmaes", c.cmaes.initial_sigma);
+  }
+  if (j.contains("trial")) {
+    if (j["trial"].is_object() && j["trial"].contains("fitness") && j.contains("fitness"))
+      ThrowInvalid("fitness: given both at the top level and in trial");
+    c.trial = sim::TrialOptionsFromJson(j["trial"], "trial");
+  }
+  if (j.contains("fitness")) c.trial.fitness = sim::FitnessOptionsFromJson(j["fitness"], "fitness");
+  if (j.contains("fixed_genes")) {
+    const auto& f = j["fixed_genes"];
+    if (!f.is_object()) ThrowInvalid("fixed_genes: expected a JSON object");
+    for (const auto& item : f.items()) c.fixed_genes[item.key()] = ReadNumber(f, item.key(), "fixed_genes");
+  }
+  ReadOptionalBool(j, "snap_to_levels", "", c.snap_to_levels);
+  ReadOptionalString(j, "initial", "", c.initial);
+  ReadOptionalNumber(j, "initial_spread", "", c.initial_spread);
+  if (j.contains("initial_genomes")) {
+    const auto& a = j["initial_genomes"];
+    if (!a.is_array()) ThrowInvalid("initial_genomes: expected an array of genomes");
+    for (std::size_t i = 0; i < a.size(); ++i)
+      c.initial_genomes.push_back(gait::GenomeFromJson(a[i], "initial_genomes[" + std::to_string(i) + "]"));
+  }
+  Validate(c);
+  return c;
+}
+
+nlohmann::json ToJson(const ExperimentConfig& c) {
+  nlohmann::json trial = sim::ToJson(c.trial);
+  nlohmann::json fitness = trial["fitness"];
+  trial.erase("fitness");
+  nlohmann::json genomes = nlohmann::json::array();
+  for (const auto& g : c.initial_genomes) genomes.push_back(gait::ToJson(g));
+  nlohmann::json fixed = nlohmann::json::object();
+  for (const auto& [k, v] : c.fixed_genes) fixed[k] = v;
+  return {{"name", c.name},
+          {"algorithm", c.algorithm},
+          {"population_size", c.population_size},
+          {"generations", c.generations},
+          {"seed", c.seed},
+          {"ga",
+           {{"tournament_size", c.ga.tournament_size},
+            {"crossover_rate", c.ga.crossover_rate},
+            {"crossover", c.ga.crossover},
+            {"mutation_rate", c.ga.mutation_rate},
+            {"mutation_sigma", c.ga.mutation_sigma},
+            {"elitism", c.ga.elitism}}},
+          {"cmaes", {{"initial_sigma", c.cmaes.initial_sigma}}},
+          {"fitness", fitness},
+          {"trial", trial},
+          {"fixed_genes", fixed},
+          {"snap_to_levels", c.snap_to_levels},
+          {"initial", c.initial},
+          {"initial_genomes", genomes},
+          {"initial_spread", c.initial_spread}};
+}
+
+long long PlannedEvaluations(const ExperimentConfig& c) {
+  if (c.algorithm != "grid") return c.EvaluationsTotal();
+  const std::uint64_t points = MakeSearchSpace(c).GridPointCount();
+  return points < static_cast<std::uint64_t>(c.EvaluationsTotal()) ? static_cast<long long>(points)
+                                                                  : c.EvaluationsTotal();
+}
+
+evolve::SearchSpace MakeSearchSpace(const ExperimentConfig& c) {
+  evolve::SearchSpace space;
+  for (const auto& s : gait::GeneSpecs()) {
+    evolve::Dimension d;
+    d.name = std::string(s.key);
+    d.min = s.min;
+    d.max = s.max;
+    d.levels = s.levels;
+    d.periodic = s.periodic;
+    auto it = c.fixed_genes.find(d.name);
+    if (it != c.fixed_genes.end()) d.fixed = it->second;
+    space.dims.push_back(d);
+  }
+  space.Validate();
+  return space;
+}
+
+std::unique_ptr<evolve::Optimizer> MakeOptimizer(const ExperimentConfig& c) {
+  const evolve::SearchSpace space = MakeSearchSpace(c);
+  evolve::OptimizerOptions o;
+  o.seed = c.seed;
+  o.population_size = c.population_size;
+  o.snap_to_levels = c.snap_to_levels;
+  o.initial_spread = c.initial_spread;
+  for (const auto& g : c.initial_genomes) {
+    const auto v = gait::ToVector(g);
+    o.initial_points.emplace_back(v.begin(), v.end());
+  }
+  if (c.initial == "stance" && static_cast<int>(o.initial_points.size()) < c.population_size) {
+    const auto v = gait::ToVector(StanceGenome());
+    o.initial_points.emplace_back(v.begin(), v.end());
+  }
+  o.Validate(space);
+  if (c.algorithm == "ga") return evolve::MakeGa(space, o, c.ga);
+  if (c.algorithm == "cmaes") return evolve::MakeCmaes(space, o, c.cmaes);
+  if (c.algorithm == "random") return evolve::MakeRandomSearch(space, o);
+  return evolve::MakeGridSearch(space, o);
+}
+
+}  // namespace evogait::experiment

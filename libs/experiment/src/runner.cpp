@@ -1,0 +1,200 @@
+#include "evogait/experiment/runner.h"
+
+#include <chrono>
+#include <cstring>
+#include <map>
+
+#include "evogait/common/error.h"
+#include "evogait/common/json_fields.h"
+#include "evogait/sim/trial_json.h"
+
+namespace evogait::experiment {
+namespace {
+
+using GeneKey = std::array<double, gait::kGeneCount>;
+
+struct StopRequested {};
+
+bool SameBits(const GeneKey& a, const evolve::Point& b) {
+  return b.size() == a.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+GeneKey KeyOf(const evolve::Point& p) {
+  GeneKey k{};
+  std::copy(p.begin(), p.end(), k.begin());
+  return k;
+}
+
+}  // namespace
+
+store::EvaluationRow MakeRow(std::int64_t experiment_id, const EvaluationJob& job, const EvaluationOutcome& out) {
+  store::EvaluationRow r;
+  r.experiment_id = experiment_id;
+  r.generation = job.generation;
+  r.individual = job.individual;
+  r.genes = gait::ToVector(job.genome);
+  const auto& i = out.result.indicators;
+  r.distance_m = i.distance_m;
+  r.speed_mps = i.speed_mps;
+  r.lateral_deviation_m = i.lateral_deviation_m;
+  r.accumulated_deviation_m = i.accumulated_deviation_m;
+  r.fell = i.fell;
+  r.fall_time_s = i.fall_time_s;
+  r.gait_time_s = i.gait_time_s;
+  r.max_tilt_deg = i.max_tilt_deg;
+  r.min_torso_height_m = i.min_torso_height_m;
+  r.fitness = out.result.fitness;
+  r.sim_time_s = out.result.sim_time_s;
+  r.wall_time_s = out.wall_time_s;
+  r.worker = out.worker;
+  return r;
+}
+
+sim::TrialResult ResultFromRow(const store::EvaluationRow& r) {
+  sim::TrialResult t;
+  auto& i = t.indicators;
+  i.distance_m = r.distance_m;
+  i.speed_mps = r.speed_mps;
+  i.lateral_deviation_m = r.lateral_deviation_m;
+  i.accumulated_deviation_m = r.accumulated_deviation_m;
+  i.fell = r.fell;
+  i.fall_time_s = r.fall_time_s;
+  i.gait_time_s = r.gait_time_s;
+  i.max_tilt_deg = r.max_tilt_deg;
+  i.min_torso_height_m = r.min_torso_height_m;
+  t.fitness = r.fitness;
+  t.sim_time_s = r.sim_time_s;
+  return t;
+}
+
+RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evaluator, const RunHooks& hooks) {
+  const auto row = store.GetExperiment(id);
+  if (!row) throw Error(ErrorCode::kNotFound, "experiment " + std::to_string(id) + " does not exist");
+  ExperimentConfig config;
+  try {
+    config = ExperimentConfigFromJson(ParseJson(row->config_json, "stored configuration"));
+  } catch (const Error& e) {
+    store.SetStatus(id, "failed", std::string("invalid stored configuration: ") + e.what());
+    throw;
+  }
+  store.SetStatus(id, "running");
+  auto optimizer = MakeOptimizer(config);
+  std::map<GeneKey, store::EvaluationRow> known;  // every genome evaluated so far
+  Progress progress;
+  progress.generations = config.generations;
+  progress.total = row->evaluations_total;
+  progress.done = row->evaluations_done;
+  progress.best_fitness = row->best_fitness.value_or(0.0);
+  const auto start = std::chrono::steady_clock::now();
+  long long done_here = 0;
+  auto report = [&] {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress.evaluations_per_s = wall > 0 ? static_cast<double>(done_here) / wall : 0.0;
+    progress.eta_s = progress.evaluations_per_s > 0
+                         ? static_cast<double>(progress.total - progress.done) / progress.evaluations_per_s
+                         : 0.0;
+    if (hooks.on_progress) hooks.on_progress(progress);
+  };
+
+  for (int g = 0; g < config.generations && !optimizer->Exhausted(); ++g) {
+    if (hooks.should_stop && hooks.should_stop()) return RunOutcome::kStopped;
+    progress.generation = g;
+    const std::vector<evolve::Point> points = optimizer->Ask();
+    std::vector<std::optional<store::EvaluationRow>> rows(points.size());
+    for (auto& stored : store.GenerationEvaluations(id, g)) {
+      const auto k = static_cast<std::size_t>(stored.individual);
+      if (k >= points.size() || !SameBits(stored.genes, points[k])) {
+        const std::string msg = "stored evaluation (generation " + std::to_string(g) + ", individual " +
+                                std::to_string(stored.individual) +
+                                ") differs from the replayed optimiser: the configuration or the program changed";
+        store.SetStatus(id, "failed", msg);
+        throw Error(ErrorCode::kFailedPrecondition, msg);
+      }
+      rows[k] = stored;
+    }
+    std::vector<EvaluationJob> jobs;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      if (rows[k]) continue;
+      EvaluationJob job;
+      job.generation = g;
+      job.individual = static_cast<int>(k);
+      GeneKey v = KeyOf(points[k]);
+      job.genome = gait::FromVector(v);
+      job.options = config.trial;
+      job.options.seed = TrialSeed(config.seed, g, static_cast<int>(k));
+      // Identical genome and options give identical results: reuse what is stored. (The trial
+      // seed only matters with start noise, so reuse is exact only without it.)
+      auto hit = known.find(v);
+      if (hit != known.end() && config.trial.start_noise_deg == 0.0) {
+        store::EvaluationRow copy = hit->second;
+        copy.generation = g;
+        copy.individual = job.individual;
+        copy.wall_time_s = 0.0;
+        copy.worker = "cache";
+        store.InsertEvaluation(copy);
+        rows[k] = copy;
+        ++progress.done;
+        continue;
+      }
+      jobs.push_back(job);
+    }
+    try {
+      evaluator.Evaluate(jobs, [&](std::size_t j, const EvaluationOutcome& out) {
+        store::EvaluationRow r = MakeRow(id, jobs[j], out);
+        if (store.InsertEvaluation(r)) ++progress.done;
+        rows[static_cast<std::size_t>(jobs[j].individual)] = r;
+        progress.best_fitness = std::max(progress.best_fitness, r.fitness);
+        ++done_here;
+        report();
+        if (hooks.should_stop && hooks.should_stop()) throw StopRequested{};
+      });
+    } catch (const StopRequested&) {
+      return RunOutcome::kStopped;
+    }
+    std::vector<double> fitness;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      fitness.push_back(rows[k]->fitness);
+      known.emplace(KeyOf(points[k]), *rows[k]);
+      progress.best_fitness = std::max(progress.best_fitness, rows[k]->fitness);
+    }
+    optimizer->Tell(points, fitness);
+    const auto stats = evolve::Summarise(MakeSearchSpace(config), g, points, fitness);
+    store.InsertGeneration({id, g, stats.best, stats.mean, stats.worst, stats.diversity,
+                            static_cast<int>(points.size()), ""});
+    report();
+  }
+  store.SetStatus(id, "completed");
+  return RunOutcome::kCompleted;
+}
+
+nlohmann::json EvaluationToJson(const store::EvaluationRow& r) {
+  return {{"id", r.id},
+          {"generation", r.generation},
+          {"individual", r.individual},
+          {"genome", gait::ToJson(gait::FromVector(r.genes))},
+          {"indicators", [&] {
+             auto j = sim::ToJson(ResultFromRow(r));
+             j.erase("physics_steps");  // not stored
+             return j;
+           }()},
+          {"fitness", r.fitness},
+          {"wall_time_s", r.wall_time_s},
+          {"worker", r.worker},
+          {"created_at", r.created_at}};
+}
+
+nlohmann::json Summary(const store::Store& store, std::int64_t id) {
+  const auto row = store.GetExperiment(id);
+  if (!row) throw Error(ErrorCode::kNotFound, "experiment " + std::to_string(id) + " does not exist");
+  nlohmann::json j = {{"experiment_id", id},
+                      {"name", row->name},
+                      {"status", row->status},
+                      {"evaluations", row->evaluations_done},
+                      {"evaluations_total", row->evaluations_total}};
+  if (!row->error.empty()) j["error"] = row->error;
+  const auto best = store.Best(id);
+  j["best"] = best ? EvaluationToJson(*best) : nlohmann::json(nullptr);
+  return j;
+}
+
+}  // namespace evogait::experiment

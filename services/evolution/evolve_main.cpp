@@ -1,0 +1,116 @@
+// evogait-evolve: runs a whole experiment in this process, trials on N threads, every
+// evaluation stored in SQLite as it completes.
+//   evogait-evolve --config FILE.json --db FILE.sqlite [--threads N]
+//   evogait-evolve --db FILE.sqlite --resume ID [--threads N]
+// Progress goes to stderr; the last line of stdout is a JSON summary.
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include "evogait/common/error.h"
+#include "evogait/common/json_fields.h"
+#include "evogait/experiment/runner.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw evogait::Error(evogait::ErrorCode::kNotFound, "config " + path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string Duration(double s) {
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
+  else if (s >= 60) std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+  else std::snprintf(buf, sizeof buf, "%.0fs", s);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"evogait-evolve: evolve walking gaits in one process"};
+  std::string config_path, db_path, model_path = evogait::sim::SimModel::DefaultUrdfPath();
+  long long resume_id = 0;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  bool quiet = false;
+  auto* config_opt = app.add_option("--config", config_path, "experiment JSON file");
+  auto* resume_opt = app.add_option("--resume", resume_id, "resume the stored experiment with this id");
+  config_opt->excludes(resume_opt);
+  app.add_option("--db", db_path, "SQLite database file (created if missing)")->required();
+  app.add_option("--threads", threads, "trials run at once")->check(CLI::Range(1, 256))->capture_default_str();
+  app.add_option("--model", model_path, "robot URDF")->capture_default_str();
+  app.add_flag("--quiet", quiet, "no progress on stderr");
+  try {
+    app.parse(argc, argv);
+    if (!*config_opt && !*resume_opt) throw CLI::RequiredError("--config or --resume");
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+
+  try {
+    auto store = evogait::store::Store::Open(db_path);
+    std::int64_t id = resume_id;
+    if (*config_opt) {
+      const auto config = evogait::experiment::ExperimentConfigFromJson(
+          evogait::ParseJson(ReadFile(config_path), "config " + config_path));
+      id = store->CreateExperiment(config.name, config.algorithm, evogait::experiment::ToJson(config).dump(),
+                                   static_cast<std::int64_t>(config.seed),
+                                   evogait::experiment::PlannedEvaluations(config));
+    } else {
+      const auto row = store->GetExperiment(id);
+      if (!row) throw evogait::Error(evogait::ErrorCode::kNotFound, "--resume: experiment " + std::to_string(id) + " does not exist in " + db_path);
+      if (row->status == "completed" || row->status == "cancelled")
+        throw evogait::Error(evogait::ErrorCode::kFailedPrecondition,
+                             "--resume: experiment " + std::to_string(id) + " is already " + row->status);
+    }
+    const auto model = evogait::sim::SimModel::LoadFile(model_path);
+    char host[256] = "local";
+    gethostname(host, sizeof host - 1);
+    evogait::experiment::LocalEvaluator evaluator(model, threads, std::string(host) + "/" + std::to_string(getpid()));
+    const bool tty = isatty(STDERR_FILENO);
+    evogait::experiment::RunHooks hooks;
+    hooks.should_stop = [] { return g_stop.load(); };
+    auto last_print = std::chrono::steady_clock::now() - std::chrono::seconds(10);
+    int last_generation = -1;
+    hooks.on_progress = [&](const evogait::experiment::Progress& p) {
+      if (quiet) return;
+      // At most once a second, and whenever a generation starts or the run ends.
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_print < std::chrono::seconds(1) && p.generation == last_generation && p.done < p.total) return;
+      last_print = now;
+      last_generation = p.generation;
+      std::fprintf(stderr, "%sexperiment %lld  generation %d/%d  evaluations %lld/%lld  %.1f eval/s  best %.4f  ETA %s%s",
+                   tty ? "\r" : "", static_cast<long long>(id), p.generation + 1, p.generations, p.done, p.total,
+                   p.evaluations_per_s, p.best_fitness, Duration(p.eta_s).c_str(), tty ? "   " : "\n");
+    };
+    if (!quiet) std::fprintf(stderr, "experiment %lld in %s, %d threads\n", static_cast<long long>(id), db_path.c_str(), threads);
+    const auto outcome = evogait::experiment::RunExperiment(*store, id, evaluator, hooks);
+    if (!quiet && tty) std::fprintf(stderr, "\n");
+    if (outcome == evogait::experiment::RunOutcome::kStopped && !quiet)
+      std::fprintf(stderr, "interrupted; resume with: evogait-evolve --db %s --resume %lld\n", db_path.c_str(), static_cast<long long>(id));
+    std::cout << evogait::experiment::Summary(*store, id).dump() << std::endl;
+    return outcome == evogait::experiment::RunOutcome::kCompleted ? 0 : 130;
+  } catch (const evogait::Error& e) {
+    std::cerr << "evogait-evolve: " << e.what() << "\n";
+    return e.code() == evogait::ErrorCode::kInvalidArgument ? 2 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "evogait-evolve: unexpected error: " << e.what() << "\n";
+    return 1;
+  }
+}

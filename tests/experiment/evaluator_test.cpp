@@ -1,0 +1,73 @@
+#include "evogait/experiment/evaluator.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "evogait/common/error.h"
+#include "sim_test_util.h"
+
+namespace evogait::experiment {
+namespace {
+
+std::vector<EvaluationJob> Jobs(int n) {
+  std::vector<EvaluationJob> jobs(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    jobs[static_cast<std::size_t>(i)].individual = i;
+    jobs[static_cast<std::size_t>(i)].genome = GenomeFile("walking.json");
+    jobs[static_cast<std::size_t>(i)].genome.swing_amplitude = 10.0 * i;
+    jobs[static_cast<std::size_t>(i)].options.duration_s = 0.5;
+  }
+  return jobs;
+}
+
+}  // namespace
+
+// Every job is reported exactly once, with the result a lone trial gives.
+TEST(LocalEvaluator, RunsEveryJobOnceWithLoneTrialResults) {
+  LocalEvaluator ev(Nao(), 3, "test");
+  const auto jobs = Jobs(7);
+  std::multiset<std::size_t> seen;
+  std::vector<double> distance(jobs.size());
+  ev.Evaluate(jobs, [&](std::size_t i, const EvaluationOutcome& o) {
+    seen.insert(i);
+    distance[i] = o.result.indicators.distance_m;
+    EXPECT_EQ(o.worker, "test");
+    EXPECT_GE(o.wall_time_s, 0.0);
+  });
+  EXPECT_EQ(seen.size(), 7u);
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    EXPECT_EQ(seen.count(i), 1u);
+    EXPECT_EQ(distance[i], sim::EvaluateGait(*Nao(), jobs[i].genome, jobs[i].options).indicators.distance_m);
+  }
+}
+
+// An exception from the callback stops the batch and reaches the caller.
+TEST(LocalEvaluator, CallbackErrorsPropagate) {
+  LocalEvaluator ev(Nao(), 2, "test");
+  int calls = 0;
+  EXPECT_THROW(ev.Evaluate(Jobs(6), [&](std::size_t, const EvaluationOutcome&) {
+                 ++calls;
+                 throw Error(ErrorCode::kInternal, "disk full");
+               }),
+               Error);
+  EXPECT_EQ(calls, 1);
+}
+
+// An invalid job (bad genome) is an error, not a crash.
+TEST(LocalEvaluator, InvalidJobIsAnError) {
+  LocalEvaluator ev(Nao(), 2, "test");
+  auto jobs = Jobs(2);
+  jobs[1].genome.knee_pitch_offset_deg = 500;
+  EXPECT_THROW(ev.Evaluate(jobs, [](std::size_t, const EvaluationOutcome&) {}), Error);
+}
+
+// An empty batch returns at once.
+TEST(LocalEvaluator, EmptyBatch) {
+  LocalEvaluator ev(Nao(), 2, "test");
+  int calls = 0;
+  ev.Evaluate({}, [&](std::size_t, const EvaluationOutcome&) { ++calls; });
+  EXPECT_EQ(calls, 0);
+}
+
+}  // namespace evogait::experiment

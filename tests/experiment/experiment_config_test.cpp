@@ -1,0 +1,131 @@
+#include "evogait/experiment/experiment_config.h"
+
+#include <gtest/gtest.h>
+
+#include "evogait/common/error.h"
+
+namespace evogait::experiment {
+namespace {
+
+nlohmann::json Demo() {
+  return nlohmann::json::parse(R"({"name": "demo", "algorithm": "ga", "population_size": 20,
+    "generations": 10, "seed": 7, "ga": {"tournament_size": 3, "crossover_rate": 0.9,
+    "mutation_rate": 0.1, "elitism": 2}, "fitness": {"preset": "paper"},
+    "trial": {"duration_s": 10}})");
+}
+
+std::string ErrorOf(const nlohmann::json& j) {
+  try {
+    ExperimentConfigFromJson(j);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+// The documented example parses into the right fields.
+TEST(ExperimentConfig, ParsesTheExample) {
+  const ExperimentConfig c = ExperimentConfigFromJson(Demo());
+  EXPECT_EQ(c.name, "demo");
+  EXPECT_EQ(c.population_size, 20);
+  EXPECT_EQ(c.seed, 7u);
+  EXPECT_EQ(c.ga.elitism, 2);
+  EXPECT_EQ(c.trial.duration_s, 10.0);
+  EXPECT_EQ(c.trial.fitness.preset, sim::FitnessPreset::kPaper);
+  EXPECT_EQ(c.EvaluationsTotal(), 200);
+}
+
+// ToJson and back gives the same configuration (what the database stores).
+TEST(ExperimentConfig, RoundTripsThroughJson) {
+  auto j = Demo();
+  j["fixed_genes"] = {{"frequency_hz", 1.0}};
+  j["initial"] = "stance";
+  const ExperimentConfig c = ExperimentConfigFromJson(j);
+  const ExperimentConfig back = ExperimentConfigFromJson(ToJson(c));
+  EXPECT_EQ(ToJson(back), ToJson(c));
+  EXPECT_EQ(back.fixed_genes.at("frequency_hz"), 1.0);
+}
+
+// Every kind of bad input names its field.
+TEST(ExperimentConfig, ErrorsNameTheField) {
+  auto j = Demo();
+  j["algorithm"] = "hillclimb";
+  EXPECT_NE(ErrorOf(j).find("algorithm"), std::string::npos);
+  j = Demo();
+  j["populaton_size"] = 3;
+  EXPECT_EQ(ErrorOf(j), "populaton_size: unknown field");
+  j = Demo();
+  j["ga"]["elitism"] = 20;
+  EXPECT_NE(ErrorOf(j).find("ga.elitism"), std::string::npos);
+  j = Demo();
+  j["ga"]["mutation_rate"] = 1.5;
+  EXPECT_NE(ErrorOf(j).find("ga.mutation_rate"), std::string::npos);
+  j = Demo();
+  j["trial"]["duration_s"] = "long";
+  EXPECT_EQ(ErrorOf(j), "trial.duration_s: expected a number");
+  j = Demo();
+  j["fixed_genes"] = {{"toe_deg", 1.0}};
+  EXPECT_EQ(ErrorOf(j), "fixed_genes.toe_deg: unknown gene");
+  j = Demo();
+  j["fixed_genes"] = {{"frequency_hz", 9.0}};
+  EXPECT_NE(ErrorOf(j).find("fixed_genes.frequency_hz"), std::string::npos);
+  j = Demo();
+  j["initial_genomes"] = nlohmann::json::array({{{"frequency_hz", 1.0}}});
+  EXPECT_NE(ErrorOf(j).find("initial_genomes[0]"), std::string::npos);
+  j = Demo();
+  j["seed"] = -1;
+  EXPECT_EQ(ErrorOf(j), "seed: must be >= 0");
+}
+
+// Limits protect the machine: population x generations is capped, and so is trial length.
+TEST(ExperimentConfig, LimitsProtectTheMachine) {
+  auto j = Demo();
+  j["population_size"] = 1000;
+  j["generations"] = 1000;
+  EXPECT_NE(ErrorOf(j).find("exceed the limit"), std::string::npos);
+  j = Demo();
+  j["population_size"] = 0;
+  EXPECT_NE(ErrorOf(j).find("population_size"), std::string::npos);
+  j = Demo();
+  j["trial"]["duration_s"] = 120;
+  EXPECT_NE(ErrorOf(j).find("trial.duration_s"), std::string::npos);
+}
+
+// Fixed genes are fixed in the search space; the grid's planned size accounts for small grids.
+TEST(ExperimentConfig, SearchSpaceAndPlannedEvaluations) {
+  auto j = Demo();
+  j["fixed_genes"] = {{"frequency_hz", 0.8}};
+  const auto space = MakeSearchSpace(ExperimentConfigFromJson(j));
+  ASSERT_EQ(space.size(), gait::kGeneCount);
+  EXPECT_EQ(*space.dims[0].fixed, 0.8);
+  EXPECT_FALSE(space.dims[1].fixed);
+  j["algorithm"] = "grid";
+  j["fixed_genes"] = {{"frequency_hz", 1.0}, {"hip_pitch_amplitude_deg", 0.0}, {"hip_pitch_offset_deg", -20.0},
+                      {"knee_pitch_amplitude_deg", 0.0}, {"knee_pitch_phase_rad", 0.0}, {"knee_pitch_offset_deg", 40.0},
+                      {"ankle_pitch_amplitude_deg", 0.0}, {"ankle_pitch_phase_rad", 0.0}, {"ankle_pitch_offset_deg", -20.0}};
+  EXPECT_EQ(PlannedEvaluations(ExperimentConfigFromJson(j)), 100);  // swing amplitude levels
+  j["algorithm"] = "ga";
+  EXPECT_EQ(PlannedEvaluations(ExperimentConfigFromJson(j)), 200);
+}
+
+// Trial seeds differ per individual and generation and are a pure function of their inputs.
+TEST(ExperimentConfig, TrialSeedsAreDistinctAndStable) {
+  EXPECT_EQ(TrialSeed(7, 3, 4), TrialSeed(7, 3, 4));
+  EXPECT_NE(TrialSeed(7, 3, 4), TrialSeed(7, 4, 3));
+  EXPECT_NE(TrialSeed(7, 3, 4), TrialSeed(8, 3, 4));
+}
+
+// The stance initial population starts from the neutral standing stance.
+TEST(ExperimentConfig, StanceSeedsTheFirstPopulation) {
+  auto j = Demo();
+  j["initial"] = "stance";
+  auto opt = MakeOptimizer(ExperimentConfigFromJson(j));
+  const auto first = opt->Ask();
+  const auto stance = gait::ToVector(StanceGenome());
+  EXPECT_EQ(first[0], std::vector<double>(stance.begin(), stance.end()));
+}
+
+}  // namespace evogait::experiment

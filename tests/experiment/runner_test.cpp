@@ -1,0 +1,196 @@
+#include "evogait/experiment/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "evogait/common/error.h"
+#include "sim_test_util.h"
+#include "temp_dir.h"
+
+namespace evogait::experiment {
+namespace {
+
+ExperimentConfig Small(const std::string& algorithm) {
+  ExperimentConfig c;
+  c.name = "small";
+  c.algorithm = algorithm;
+  c.population_size = 6;
+  c.generations = 3;
+  c.seed = 5;
+  c.ga.elitism = 2;
+  c.initial = "stance";
+  c.trial.duration_s = 1.0;
+  c.trial.settle_s = 0.2;
+  return c;
+}
+
+std::int64_t Submit(store::Store& s, const ExperimentConfig& c) {
+  return s.CreateExperiment(c.name, c.algorithm, ToJson(c).dump(), static_cast<std::int64_t>(c.seed),
+                            PlannedEvaluations(c));
+}
+
+std::vector<store::EvaluationRow> All(const store::Store& s, std::int64_t id) {
+  store::EvaluationQuery q;
+  q.order_by = "id";
+  q.limit = 100000;
+  auto rows = s.Evaluations(id, q);
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+    return std::tie(a.generation, a.individual) < std::tie(b.generation, b.individual);
+  });
+  return rows;
+}
+
+bool SameRun(const std::vector<store::EvaluationRow>& a, const std::vector<store::EvaluationRow>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].generation != b[i].generation || a[i].individual != b[i].individual) return false;
+    if (std::memcmp(a[i].genes.data(), b[i].genes.data(), sizeof(double) * a[i].genes.size()) != 0) return false;
+    if (std::memcmp(&a[i].fitness, &b[i].fitness, sizeof(double)) != 0) return false;
+    if (std::memcmp(&a[i].distance_m, &b[i].distance_m, sizeof(double)) != 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// A whole experiment: one row per evaluation, one per generation, status completed.
+TEST(Runner, CompletesWithOneRowPerEvaluation) {
+  TempDir dir;
+  auto s = store::Store::Open(dir.File("e.sqlite"));
+  const auto c = Small("ga");
+  const auto id = Submit(*s, c);
+  LocalEvaluator ev(Nao(), 2, "test");
+  int progress_calls = 0;
+  RunHooks hooks;
+  hooks.on_progress = [&](const Progress& p) {
+    ++progress_calls;
+    EXPECT_LE(p.done, p.total);
+  };
+  EXPECT_EQ(RunExperiment(*s, id, ev, hooks), RunOutcome::kCompleted);
+  const auto row = s->GetExperiment(id);
+  EXPECT_EQ(row->status, "completed");
+  EXPECT_EQ(row->evaluations_done, 18);
+  EXPECT_EQ(All(*s, id).size(), 18u);
+  EXPECT_EQ(s->Generations(id).size(), 3u);
+  EXPECT_GT(progress_calls, 0);
+  for (const auto& g : s->Generations(id)) {
+    EXPECT_GE(g.best_fitness, g.mean_fitness);
+    EXPECT_GE(g.mean_fitness, g.worst_fitness);
+    EXPECT_EQ(g.evaluations, 6);
+  }
+}
+
+// The same seed gives the same run, bit for bit; another seed gives another run.
+TEST(Runner, SameSeedSameRun) {
+  for (const char* algorithm : {"ga", "cmaes", "random"}) {
+    TempDir dir;
+    auto a = store::Store::Open(dir.File("a.sqlite"));
+    auto b = store::Store::Open(dir.File("b.sqlite"));
+    auto c = Small(algorithm);
+    const auto ia = Submit(*a, c);
+    const auto ib = Submit(*b, c);
+    LocalEvaluator one(Nao(), 1, "one"), two(Nao(), 2, "two");
+    RunExperiment(*a, ia, one);
+    RunExperiment(*b, ib, two);
+    EXPECT_TRUE(SameRun(All(*a, ia), All(*b, ib))) << algorithm;
+    c.seed = 6;
+    const auto ic = Submit(*b, c);
+    RunExperiment(*b, ic, two);
+    EXPECT_FALSE(SameRun(All(*a, ia), All(*b, ic))) << algorithm;
+  }
+}
+
+// Stopped after a few evaluations and resumed, the run equals one never interrupted, and no
+// evaluation is stored twice.
+TEST(Runner, StopAndResumeEqualsUninterrupted) {
+  TempDir dir;
+  auto s = store::Store::Open(dir.File("e.sqlite"));
+  const auto c = Small("ga");
+  const auto reference = Submit(*s, c);
+  const auto resumed = Submit(*s, c);
+  LocalEvaluator ev(Nao(), 2, "test");
+  RunExperiment(*s, reference, ev);
+  for (int stop_after : {4, 9, 13}) {
+    int seen = 0;
+    RunHooks hooks;
+    hooks.on_progress = [&](const Progress&) { ++seen; };
+    hooks.should_stop = [&] { return seen >= stop_after; };
+    RunExperiment(*s, resumed, ev, hooks);
+  }
+  EXPECT_EQ(RunExperiment(*s, resumed, ev), RunOutcome::kCompleted);
+  EXPECT_TRUE(SameRun(All(*s, reference), All(*s, resumed)));
+  EXPECT_EQ(s->Best(reference)->fitness, s->Best(resumed)->fitness);
+  EXPECT_EQ(s->Generations(resumed).size(), 3u);
+}
+
+// Elites asked again are not simulated again: their rows are copies marked "cache".
+TEST(Runner, RepeatedGenomesComeFromTheCache) {
+  TempDir dir;
+  auto s = store::Store::Open(dir.File("e.sqlite"));
+  const auto id = Submit(*s, Small("ga"));
+  LocalEvaluator ev(Nao(), 2, "test");
+  RunExperiment(*s, id, ev);
+  const auto rows = All(*s, id);
+  int cached = 0;
+  for (const auto& r : rows) {
+    if (r.worker != "cache") continue;
+    ++cached;
+    const auto original = std::find_if(rows.begin(), rows.end(), [&](const auto& o) {
+      return o.worker != "cache" && std::memcmp(o.genes.data(), r.genes.data(), sizeof(double) * 10) == 0;
+    });
+    ASSERT_NE(original, rows.end());
+    EXPECT_EQ(original->fitness, r.fitness);
+  }
+  EXPECT_GE(cached, 2);  // the two elites of generations 1 and 2
+}
+
+// A stored row that contradicts the replay fails the experiment instead of mixing two runs.
+TEST(Runner, ContradictingStoredRowsFailTheExperiment) {
+  TempDir dir;
+  auto s = store::Store::Open(dir.File("e.sqlite"));
+  const auto id = Submit(*s, Small("random"));
+  store::EvaluationRow forged;
+  forged.experiment_id = id;
+  forged.generation = 0;
+  forged.individual = 2;
+  forged.worker = "forged";
+  s->InsertEvaluation(forged);
+  LocalEvaluator ev(Nao(), 2, "test");
+  try {
+    RunExperiment(*s, id, ev);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kFailedPrecondition);
+  }
+  EXPECT_EQ(s->GetExperiment(id)->status, "failed");
+}
+
+// A missing experiment is a not-found error.
+TEST(Runner, MissingExperiment) {
+  TempDir dir;
+  auto s = store::Store::Open(dir.File("e.sqlite"));
+  LocalEvaluator ev(Nao(), 1, "test");
+  try {
+    RunExperiment(*s, 42, ev);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kNotFound);
+  }
+}
+
+// The summary names the best evaluation with its genome and indicators.
+TEST(Runner, SummaryHasTheBest) {
+  TempDir dir;
+  auto s = store::Store::Open(dir.File("e.sqlite"));
+  const auto id = Submit(*s, Small("random"));
+  LocalEvaluator ev(Nao(), 2, "test");
+  RunExperiment(*s, id, ev);
+  const auto j = Summary(*s, id);
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["evaluations"], 18);
+  EXPECT_EQ(j["best"]["fitness"].get<double>(), s->Best(id)->fitness);
+  EXPECT_TRUE(j["best"]["genome"].contains("swing_amplitude"));
+}
+
+}  // namespace evogait::experiment
