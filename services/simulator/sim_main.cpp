@@ -1,15 +1,19 @@
 // evogait-sim: run one trial from the command line, or measure the simulator's speed.
 //   evogait-sim evaluate --genome FILE.json [--duration S] [--seed N] [--options FILE.json]
 //                        [--record FILE.json]
+//   evogait-sim evaluate --db FILE.sqlite --evaluation ID [--record FILE.json]   (exact replay)
 //   evogait-sim bench [--trials N] [--genome FILE.json]
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
+#include "evogait/experiment/experiment_config.h"
+#include "evogait/store/store.h"
 #include "evogait/gait/genome.h"
 #include "evogait/sim/trial.h"
 #include "evogait/sim/trial_json.h"
@@ -55,7 +59,14 @@ int main(int argc, char** argv) {
   std::string genome_path, options_path, record_path;
   double duration_s = 10.0;
   long long seed = 0;
-  eval->add_option("--genome", genome_path, "genome JSON file")->required();
+  std::string db_path;
+  long long evaluation_id = 0;
+  auto* genome_opt = eval->add_option("--genome", genome_path, "genome JSON file");
+  auto* db_opt = eval->add_option("--db", db_path, "replay a stored evaluation from this database...");
+  auto* eval_id_opt = eval->add_option("--evaluation", evaluation_id, "...with this evaluations.id (genome and trial options as stored)");
+  db_opt->needs(eval_id_opt);
+  eval_id_opt->needs(db_opt);
+  genome_opt->excludes(db_opt);
   eval->add_option("--duration", duration_s, "gait time in seconds (default 10)");
   eval->add_option("--seed", seed, "seed for the trial's random choices");
   eval->add_option("--options", options_path, "trial options JSON file");
@@ -76,8 +87,23 @@ int main(int argc, char** argv) {
   try {
     const auto model = evogait::sim::SimModel::LoadFile(model_path);
     if (*eval) {
-      const auto genome = LoadGenome(genome_path);
+      if (genome_path.empty() && db_path.empty())
+        throw Error(ErrorCode::kInvalidArgument, "evaluate: give --genome FILE or --db FILE --evaluation ID");
+      evogait::gait::Genome genome;
       evogait::sim::TrialOptions options;
+      if (!db_path.empty()) {
+        if (!std::filesystem::exists(db_path)) throw Error(ErrorCode::kNotFound, "database " + db_path + ": no such file");
+        const auto store = evogait::store::Store::Open(db_path);
+        const auto row = store->GetEvaluation(evaluation_id);
+        if (!row) throw Error(ErrorCode::kNotFound, "evaluation " + std::to_string(evaluation_id) + " is not in " + db_path);
+        genome = evogait::gait::FromVector(row->genes);
+        const auto exp = store->GetExperiment(row->experiment_id);
+        const auto config = evogait::experiment::ExperimentConfigFromJson(evogait::ParseJson(exp->config_json, "stored configuration"));
+        options = config.trial;
+        options.seed = evogait::experiment::TrialSeed(config.seed, row->generation, row->individual);
+      } else {
+        genome = LoadGenome(genome_path);
+      }
       if (!options_path.empty()) {
         const auto j = evogait::ParseJson(ReadFile(options_path, "options"), "options " + options_path);
         options = evogait::sim::TrialOptionsFromJson(j, "trial");

@@ -88,6 +88,12 @@ TEST(EvolveCli, RunsAndSummarises) {
   EXPECT_NE(r.err.find("generation 4/4"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("eval/s"), std::string::npos);
   EXPECT_EQ(Count(tmp.Path("a.sqlite"), "SELECT COUNT(*) FROM evaluations"), 32);
+  // The stored best replays exactly with evogait-sim.
+  const auto replay = RunCommand(BinDir() + "/evogait-sim evaluate --db " + tmp.Path("a.sqlite") +
+                                 " --evaluation " + std::to_string(j["best"]["id"].get<long long>()));
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  EXPECT_EQ(nlohmann::json::parse(replay.out)["fitness"], j["best"]["fitness"]);
+  EXPECT_EQ(nlohmann::json::parse(replay.out)["distance_m"], j["best"]["indicators"]["distance_m"]);
 }
 
 // Killed with SIGKILL twice mid-run and resumed, the experiment stores every evaluation once

@@ -338,6 +338,13 @@ std::optional<EvaluationRow> Store::Best(std::int64_t experiment_id) const {
   return ReadEvaluation(s);
 }
 
+std::optional<EvaluationRow> Store::GetEvaluation(std::int64_t evaluation_id) const {
+  Stmt s(impl_->db, "SELECT " + std::string(kEvaluationColumns) + " FROM evaluations WHERE id = ?");
+  s.Bind(1, evaluation_id);
+  if (!s.Step()) return std::nullopt;
+  return ReadEvaluation(s);
+}
+
 void Store::InsertGeneration(const GenerationRow& r) {
   Stmt s(impl_->db,
          "INSERT OR IGNORE INTO generations (experiment_id, generation, best_fitness, mean_fitness, "

@@ -100,6 +100,7 @@ class Store {
   std::vector<EvaluationRow> GenerationEvaluations(std::int64_t experiment_id, int generation) const;
   std::int64_t CountEvaluations(std::int64_t experiment_id, const EvaluationQuery& q) const;
   std::optional<EvaluationRow> Best(std::int64_t experiment_id) const;
+  std::optional<EvaluationRow> GetEvaluation(std::int64_t evaluation_id) const;
 
   // Inserts or keeps the existing row (idempotent on resume).
   void InsertGeneration(const GenerationRow& row);
