@@ -39,6 +39,13 @@ TEST(TrialOptions, JsonRoundTrip) {
   EXPECT_EQ(back.fitness.preset, FitnessPreset::kOriginal);
 }
 
+// Seeds use the full unsigned 64-bit range and survive the JSON round trip.
+TEST(TrialOptions, SeedRoundTripsFullRange) {
+  TrialOptions o;
+  o.seed = 0xfedcba9876543210ULL;
+  EXPECT_EQ(TrialOptionsFromJson(nlohmann::json::parse(ToJson(o).dump())).seed, o.seed);
+}
+
 // Bad values are rejected with the field's full name.
 TEST(TrialOptions, ErrorsNameTheField) {
   EXPECT_NE(ErrorOf(R"({"duration_s": -1})").find("trial.duration_s"), std::string::npos);

@@ -85,10 +85,14 @@ TrialOptions TrialOptionsFromJson(const nlohmann::json& j, std::string_view path
   ReadOptionalNumber(j, "fall_tilt_deg", path, o.fall_tilt_deg);
   ReadOptionalNumber(j, "record_rate_hz", path, o.record_rate_hz);
   ReadOptionalNumber(j, "start_noise_deg", path, o.start_noise_deg);
-  long long seed = static_cast<long long>(o.seed);
-  ReadOptionalInt(j, "seed", path, seed);
-  if (seed < 0) ThrowInvalid(JoinPath(path, "seed") + ": must be >= 0");
-  o.seed = static_cast<std::uint64_t>(seed);
+  if (j.contains("seed") && j["seed"].is_number_unsigned()) {
+    o.seed = j["seed"].get<std::uint64_t>();  // the full 64-bit range
+  } else {
+    long long seed = 0;
+    ReadOptionalInt(j, "seed", path, seed);
+    if (seed < 0) ThrowInvalid(JoinPath(path, "seed") + ": must be >= 0");
+    if (j.contains("seed")) o.seed = static_cast<std::uint64_t>(seed);
+  }
   if (j.contains("physics")) {
     const std::string p = JoinPath(path, "physics");
     const auto& pj = j["physics"];

@@ -1,0 +1,30 @@
+# DDS types generated from idl/ by fastddsgen at build time (never committed), and the small
+# DDS layer the services share.
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+set(idl "${EVOGAIT_SOURCE_DIR}/idl/evogait.idl")
+set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/generated")
+set(gen_sources "${gen_dir}/evogait.cxx" "${gen_dir}/evogaitPubSubTypes.cxx")
+set(gen_headers "${gen_dir}/evogait.h" "${gen_dir}/evogaitPubSubTypes.h")
+add_custom_command(
+  OUTPUT ${gen_sources} ${gen_headers}
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${gen_dir}"
+  COMMAND ${FASTDDSGEN} -replace -d "${gen_dir}" "${idl}"
+  DEPENDS "${idl}"
+  COMMENT "fastddsgen idl/evogait.idl"
+  VERBATIM)
+
+# Generated code is compiled without our -Werror and included as a system header.
+add_library(evogait_msgs ${gen_sources})
+target_include_directories(evogait_msgs SYSTEM PUBLIC "${gen_dir}")
+target_link_libraries(evogait_msgs PUBLIC fastrtps fastcdr)
+
+add_library(evogait_dds
+  src/participant.cpp
+  src/convert.cpp
+)
+target_include_directories(evogait_dds PUBLIC include)
+target_link_libraries(evogait_dds PUBLIC evogait_msgs evogait_experiment)
+evogait_target_defaults(evogait_dds)

@@ -1,0 +1,128 @@
+// The DDS layer the services share: one DomainParticipant per process, typed writers and
+// readers on evogait's topics with QoS from the XML profiles (config/dds/*.xml, selected with
+// FASTRTPS_DEFAULT_PROFILES_FILE), and equivalent coded QoS when no profile file is loaded.
+// Every Fast DDS call is checked; a failure throws Error(kInternal) naming what failed.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "evogait/common/error.h"
+
+namespace evogait::dds {
+
+namespace topics {
+inline constexpr const char* kEvaluationRequest = "evogait/evaluation_request";
+inline constexpr const char* kEvaluationResult = "evogait/evaluation_result";
+inline constexpr const char* kWorkerStatus = "evogait/worker_status";
+inline constexpr const char* kExperimentCommand = "evogait/experiment_command";
+inline constexpr const char* kExperimentProgress = "evogait/experiment_progress";
+}  // namespace topics
+
+// Endpoint QoS classes, each an XML profile "evogait.<class>.writer|reader".
+enum class QosClass { kReliable, kState, kCommand };
+
+inline constexpr unsigned kProtocolVersion = 1;
+
+class Participant {
+ public:
+  // domain_id < 0: from EVOGAIT_DDS_DOMAIN, default 0.
+  explicit Participant(const std::string& name, int domain_id = -1);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  // The topic `name` of the type `T` (its PubSubType `P`), created once.
+  template <typename P>
+  eprosima::fastdds::dds::Topic* TopicFor(const std::string& name) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = topics_.find(name);
+    if (it != topics_.end()) return it->second;
+    eprosima::fastdds::dds::TypeSupport type(new P());
+    if (type.register_type(participant_) != ReturnCodeOk())
+      throw Error(ErrorCode::kInternal, "dds: cannot register type for " + name);
+    auto* t = participant_->create_topic(name, type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
+    if (!t) throw Error(ErrorCode::kInternal, "dds: cannot create topic " + name);
+    topics_[name] = t;
+    return t;
+  }
+  eprosima::fastdds::dds::DataWriter* CreateWriter(eprosima::fastdds::dds::Topic* topic, QosClass qos);
+  eprosima::fastdds::dds::DataReader* CreateReader(eprosima::fastdds::dds::Topic* topic, QosClass qos,
+                                                   eprosima::fastdds::dds::DataReaderListener* listener);
+  // Whether the XML profiles were found (false: coded QoS and Fast DDS's default transports).
+  bool profiles_loaded() const { return profiles_loaded_; }
+
+ private:
+  static eprosima::fastrtps::types::ReturnCode_t ReturnCodeOk();
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::mutex mutex_;
+  bool profiles_loaded_ = false;
+};
+
+// A typed writer.
+template <typename T, typename P>
+class Writer {
+ public:
+  Writer(Participant& p, const std::string& topic, QosClass qos) : writer_(p.CreateWriter(p.TopicFor<P>(topic), qos)) {}
+  // Returns false if the sample could not be written (history full past max_blocking_time).
+  bool Write(const T& sample) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return writer_->write(const_cast<T*>(&sample));
+  }
+  int MatchedReaders() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus s;
+    writer_->get_publication_matched_status(s);
+    return s.current_count;
+  }
+
+ private:
+  eprosima::fastdds::dds::DataWriter* writer_;
+  std::mutex mutex_;
+};
+
+// A typed reader that hands every valid sample to a callback, on Fast DDS's listener thread.
+// Callbacks must be short (queue work elsewhere).
+template <typename T, typename P>
+class Reader : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  using Callback = std::function<void(const T&, const eprosima::fastdds::dds::SampleInfo&)>;
+  Reader(Participant& p, const std::string& topic, QosClass qos, Callback cb) : callback_(std::move(cb)) {
+    reader_ = p.CreateReader(p.TopicFor<P>(topic), qos, this);
+  }
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    T sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) callback_(sample, info);
+    }
+  }
+  int MatchedWriters() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus s;
+    reader_->get_subscription_matched_status(s);
+    return s.current_count;
+  }
+
+ private:
+  Callback callback_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+}  // namespace evogait::dds

@@ -1,0 +1,115 @@
+#include "evogait/dds/participant.h"
+
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+namespace evogait::dds {
+namespace {
+
+using namespace eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+std::string ProfileName(QosClass q, bool writer) {
+  const char* base = q == QosClass::kReliable ? "evogait.reliable." : q == QosClass::kState ? "evogait.state." : "evogait.command.";
+  return std::string(base) + (writer ? "writer" : "reader");
+}
+
+// The same QoS as the XML profiles, for processes started without a profile file.
+DataWriterQos CodedWriterQos(QosClass q) {
+  DataWriterQos w = DATAWRITER_QOS_DEFAULT;
+  w.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  w.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000);
+  if (q == QosClass::kReliable) {
+    w.history().kind = KEEP_ALL_HISTORY_QOS;
+    w.resource_limits().max_samples = 2048;
+    w.resource_limits().max_instances = 2048;
+    w.resource_limits().max_samples_per_instance = 1;
+    w.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(1, 0);
+  } else if (q == QosClass::kState) {
+    w.history().kind = KEEP_LAST_HISTORY_QOS;
+    w.history().depth = 1;
+    w.resource_limits().max_samples = 256;
+    w.resource_limits().max_instances = 256;
+    w.resource_limits().max_samples_per_instance = 1;
+    w.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
+    w.liveliness().kind = AUTOMATIC_LIVELINESS_QOS;
+    w.liveliness().lease_duration = eprosima::fastrtps::Duration_t(3, 0);
+    w.liveliness().announcement_period = eprosima::fastrtps::Duration_t(1, 0);
+  } else {
+    w.history().kind = KEEP_LAST_HISTORY_QOS;
+    w.history().depth = 64;
+  }
+  return w;
+}
+
+DataReaderQos CodedReaderQos(QosClass q) {
+  DataReaderQos r = DATAREADER_QOS_DEFAULT;
+  r.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  if (q == QosClass::kReliable) {
+    r.history().kind = KEEP_ALL_HISTORY_QOS;
+    r.resource_limits().max_samples = 2048;
+    r.resource_limits().max_instances = 2048;
+    r.resource_limits().max_samples_per_instance = 1;
+  } else if (q == QosClass::kState) {
+    r.history().kind = KEEP_LAST_HISTORY_QOS;
+    r.history().depth = 1;
+    r.resource_limits().max_samples = 256;
+    r.resource_limits().max_instances = 256;
+    r.resource_limits().max_samples_per_instance = 1;
+    r.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
+    r.liveliness().kind = AUTOMATIC_LIVELINESS_QOS;
+    r.liveliness().lease_duration = eprosima::fastrtps::Duration_t(3, 0);
+  } else {
+    r.history().kind = KEEP_LAST_HISTORY_QOS;
+    r.history().depth = 64;
+  }
+  return r;
+}
+
+}  // namespace
+
+ReturnCode_t Participant::ReturnCodeOk() { return ReturnCode_t::RETCODE_OK; }
+
+Participant::Participant(const std::string& name, int domain_id) {
+  if (domain_id < 0) {
+    const char* env = std::getenv("EVOGAIT_DDS_DOMAIN");
+    domain_id = env ? std::atoi(env) : 0;
+  }
+  auto* factory = DomainParticipantFactory::get_instance();
+  // Profiles must be loaded before any default QoS is read.
+  factory->load_profiles();
+  DomainParticipantQos pq;
+  profiles_loaded_ = factory->get_participant_qos_from_profile("evogait.participant", pq) == ReturnCode_t::RETCODE_OK;
+  if (!profiles_loaded_) pq = PARTICIPANT_QOS_DEFAULT;
+  pq.name(name);
+  participant_ = factory->create_participant(static_cast<DomainId_t>(domain_id), pq);
+  if (!participant_) throw Error(ErrorCode::kInternal, "dds: cannot create the domain participant (check FASTRTPS_DEFAULT_PROFILES_FILE)");
+  publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw Error(ErrorCode::kInternal, "dds: cannot create publisher or subscriber");
+}
+
+Participant::~Participant() {
+  if (!participant_) return;
+  participant_->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+DataWriter* Participant::CreateWriter(Topic* topic, QosClass qos) {
+  DataWriterQos wq = CodedWriterQos(qos);
+  if (profiles_loaded_) publisher_->get_datawriter_qos_from_profile(ProfileName(qos, true), wq);
+  DataWriter* w = publisher_->create_datawriter(topic, wq);
+  if (!w) throw Error(ErrorCode::kInternal, "dds: cannot create a writer on " + topic->get_name() + " (inconsistent QoS?)");
+  return w;
+}
+
+DataReader* Participant::CreateReader(Topic* topic, QosClass qos, DataReaderListener* listener) {
+  DataReaderQos rq = CodedReaderQos(qos);
+  if (profiles_loaded_) subscriber_->get_datareader_qos_from_profile(ProfileName(qos, false), rq);
+  DataReader* r = subscriber_->create_datareader(topic, rq, listener);
+  if (!r) throw Error(ErrorCode::kInternal, "dds: cannot create a reader on " + topic->get_name() + " (inconsistent QoS?)");
+  return r;
+}
+
+}  // namespace evogait::dds

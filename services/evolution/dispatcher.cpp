@@ -1,0 +1,144 @@
+#include "dispatcher.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace evogait::evolution {
+
+void Dispatcher::WorkerSeen(const std::string& worker_id, int capacity, double now_s) {
+  Worker& w = workers_[worker_id];
+  w.capacity = std::max(0, capacity);
+  w.last_seen_s = now_s;
+}
+
+void Dispatcher::Requeue(const TaskKey& t) {
+  if (open_.count(t)) queues_[t.experiment_id].push_front(t);
+}
+
+std::vector<std::string> Dispatcher::ExpireWorkers(double now_s) {
+  std::vector<std::string> dead;
+  for (auto it = workers_.begin(); it != workers_.end();) {
+    if (now_s - it->second.last_seen_s <= options_.worker_timeout_s) {
+      ++it;
+      continue;
+    }
+    dead.push_back(it->first);
+    for (const auto& r : it->second.requests) {
+      auto f = in_flight_.find(r);
+      if (f == in_flight_.end()) continue;
+      const TaskKey t = f->second.task;
+      in_flight_.erase(f);
+      Requeue(t);
+    }
+    it = workers_.erase(it);
+  }
+  // Trials in flight too long on a live worker are sent again (the first result wins).
+  for (auto it = in_flight_.begin(); it != in_flight_.end();) {
+    if (now_s - it->second.sent_s > options_.request_timeout_s) {
+      const TaskKey t = it->second.task;
+      auto w = workers_.find(it->second.worker_id);
+      if (w != workers_.end()) w->second.requests.erase(it->first);
+      it = in_flight_.erase(it);
+      Requeue(t);
+    } else {
+      ++it;
+    }
+  }
+  return dead;
+}
+
+void Dispatcher::Enqueue(const TaskKey& task) {
+  if (!open_.insert(task).second) return;
+  queues_[task.experiment_id].push_back(task);
+}
+
+void Dispatcher::DropExperiment(std::int64_t experiment_id) {
+  queues_.erase(experiment_id);
+  for (auto it = open_.begin(); it != open_.end();) it = it->experiment_id == experiment_id ? open_.erase(it) : std::next(it);
+  for (auto it = in_flight_.begin(); it != in_flight_.end();) {
+    if (it->second.task.experiment_id == experiment_id) {
+      auto w = workers_.find(it->second.worker_id);
+      if (w != workers_.end()) w->second.requests.erase(it->first);
+      it = in_flight_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+std::vector<Assignment> Dispatcher::Assign(double now_s) {
+  std::vector<Assignment> out;
+  for (auto& [id, w] : workers_) {
+    while (static_cast<int>(w.requests.size()) < w.capacity + options_.prefetch) {
+      // Next experiment with queued work, round robin from the cursor.
+      auto q = queues_.lower_bound(next_experiment_);
+      std::size_t tried = 0;
+      while (tried < queues_.size() && (q == queues_.end() || q->second.empty())) {
+        if (q == queues_.end()) q = queues_.begin();
+        else ++q;
+        ++tried;
+      }
+      if (q == queues_.end() || q->second.empty()) return out;
+      const TaskKey t = q->second.front();
+      q->second.pop_front();
+      next_experiment_ = q->first + 1;
+      if (!open_.count(t)) continue;
+      Assignment a;
+      a.request_id = std::to_string(t.experiment_id) + "-" + std::to_string(t.generation) + "-" +
+                     std::to_string(t.individual) + "-" + std::to_string(next_request_++);
+      a.worker_id = id;
+      a.task = t;
+      w.requests.insert(a.request_id);
+      in_flight_[a.request_id] = {t, id, now_s};
+      out.push_back(a);
+    }
+  }
+  return out;
+}
+
+std::optional<TaskKey> Dispatcher::Complete(const std::string& request_id) {
+  auto f = in_flight_.find(request_id);
+  std::optional<TaskKey> task;
+  if (f != in_flight_.end()) {
+    task = f->second.task;
+    auto w = workers_.find(f->second.worker_id);
+    if (w != workers_.end()) w->second.requests.erase(request_id);
+    in_flight_.erase(f);
+  } else {
+    // A result for an attempt we gave up on: still the first result if the task is open.
+    // Request ids are "<experiment>-<generation>-<individual>-<attempt>".
+    long long e = 0;
+    int g = 0, i = 0;
+    unsigned long long n = 0;
+    if (std::sscanf(request_id.c_str(), "%lld-%d-%d-%llu", &e, &g, &i, &n) != 4) return std::nullopt;
+    task = TaskKey{e, g, i};
+  }
+  if (!open_.erase(*task)) return std::nullopt;  // already completed or dropped
+  // Forget other attempts of the same task.
+  for (auto it = in_flight_.begin(); it != in_flight_.end();) {
+    if (it->second.task == *task) {
+      auto w = workers_.find(it->second.worker_id);
+      if (w != workers_.end()) w->second.requests.erase(it->first);
+      it = in_flight_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  auto q = queues_.find(task->experiment_id);
+  if (q != queues_.end()) q->second.erase(std::remove(q->second.begin(), q->second.end(), *task), q->second.end());
+  return task;
+}
+
+std::vector<Dispatcher::WorkerView> Dispatcher::Workers() const {
+  std::vector<WorkerView> v;
+  for (const auto& [id, w] : workers_) v.push_back({id, w.capacity, static_cast<int>(w.requests.size()), w.last_seen_s});
+  return v;
+}
+
+std::size_t Dispatcher::queued() const {
+  std::size_t n = 0;
+  for (const auto& [id, q] : queues_) n += q.size();
+  return n;
+}
+
+}  // namespace evogait::evolution

@@ -1,0 +1,89 @@
+// Which trial runs on which simulator worker: pure bookkeeping, no DDS and no clock of its own
+// (callers pass the time), so it is tested on its own.
+//
+// - Workers are known from their status heartbeats. A worker silent for longer than
+//   `worker_timeout_s` is dead: its trials in flight go back to the front of their queues.
+// - Each live worker is kept full: up to capacity + prefetch trials in flight, so a new trial is
+//   already waiting when one finishes.
+// - Experiments share the workers fairly: assignments take one trial from each experiment with
+//   work in turn (round robin).
+// - Every attempt has its own request id. The first result for a task completes it; results for
+//   other attempts of a completed task (a worker thought dead that was only slow) are ignored.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace evogait::evolution {
+
+struct TaskKey {
+  std::int64_t experiment_id;
+  int generation;
+  int individual;
+  auto operator<=>(const TaskKey&) const = default;
+};
+
+struct Assignment {
+  std::string request_id;
+  std::string worker_id;
+  TaskKey task;
+};
+
+struct DispatcherOptions {
+  double worker_timeout_s = 3.0;
+  double request_timeout_s = 300.0;  // re-dispatch a trial in flight this long on a live worker
+  int prefetch = 1;
+};
+
+class Dispatcher {
+ public:
+  explicit Dispatcher(DispatcherOptions options = {}) : options_(options) {}
+
+  void WorkerSeen(const std::string& worker_id, int capacity, double now_s);
+  // Declares silent workers dead and requeues their trials; returns the dead workers' ids.
+  std::vector<std::string> ExpireWorkers(double now_s);
+  void Enqueue(const TaskKey& task);
+  // Drops every queued or running trial of an experiment (cancelled or stopped).
+  void DropExperiment(std::int64_t experiment_id);
+  std::vector<Assignment> Assign(double now_s);
+  // The task a result completes, or nothing for an unknown, late or duplicate result.
+  std::optional<TaskKey> Complete(const std::string& request_id);
+
+  struct WorkerView {
+    std::string worker_id;
+    int capacity;
+    int in_flight;
+    double last_seen_s;
+  };
+  std::vector<WorkerView> Workers() const;
+  std::size_t queued() const;
+  std::size_t in_flight() const { return in_flight_.size(); }
+
+ private:
+  struct Worker {
+    int capacity = 0;
+    double last_seen_s = 0;
+    std::set<std::string> requests;
+  };
+  struct Flight {
+    TaskKey task;
+    std::string worker_id;
+    double sent_s;
+  };
+  void Requeue(const TaskKey& t);
+
+  DispatcherOptions options_;
+  std::map<std::string, Worker> workers_;
+  std::map<std::int64_t, std::deque<TaskKey>> queues_;  // per experiment
+  std::int64_t next_experiment_ = 0;                    // round-robin cursor
+  std::map<std::string, Flight> in_flight_;             // by request id
+  std::set<TaskKey> open_;                              // queued or in flight, not completed
+  std::uint64_t next_request_ = 0;
+};
+
+}  // namespace evogait::evolution

@@ -1,0 +1,140 @@
+#include "worker_app.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+
+#include "evogait/common/json_fields.h"
+#include "evogait/dds/convert.h"
+#include "evogait/dds/participant.h"
+#include "evogait/sim/trial_json.h"
+#include "evogaitPubSubTypes.h"
+
+namespace evogait::simulator {
+namespace {
+
+double NowS() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string HostName() {
+  char host[256] = "host";
+  gethostname(host, sizeof host - 1);
+  return host;
+}
+
+}  // namespace
+
+struct WorkerApp::Job {
+  msg::EvaluationRequest request;
+};
+
+struct WorkerApp::Dds {
+  dds::Participant participant;
+  dds::Writer<msg::EvaluationResult, msg::EvaluationResultPubSubType> results;
+  dds::Writer<msg::WorkerStatus, msg::WorkerStatusPubSubType> status;
+  std::unique_ptr<dds::Reader<msg::EvaluationRequest, msg::EvaluationRequestPubSubType>> requests;
+  explicit Dds(const std::string& id)
+      : participant("evogait-simulator " + id),
+        results(participant, dds::topics::kEvaluationResult, dds::QosClass::kReliable),
+        status(participant, dds::topics::kWorkerStatus, dds::QosClass::kState) {}
+};
+
+WorkerApp::WorkerApp(WorkerConfig config, std::shared_ptr<const sim::SimModel> model)
+    : config_(std::move(config)), model_(std::move(model)) {
+  if (config_.worker_id.empty()) config_.worker_id = HostName() + "-" + std::to_string(getpid());
+  if (config_.threads < 1) config_.threads = 1;
+  started_s_ = NowS();
+  dds_ = std::make_unique<Dds>(config_.worker_id);
+  dds_->requests = std::make_unique<dds::Reader<msg::EvaluationRequest, msg::EvaluationRequestPubSubType>>(
+      dds_->participant, dds::topics::kEvaluationRequest, dds::QosClass::kReliable,
+      [this](const msg::EvaluationRequest& r, const eprosima::fastdds::dds::SampleInfo&) {
+        if (r.worker_id() != config_.worker_id) return;  // addressed to another worker
+        auto job = std::make_shared<Job>();
+        job->request = r;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          queue_.push_back(std::move(job));
+        }
+        cv_.notify_one();
+      });
+  for (int i = 0; i < config_.threads; ++i) threads_.emplace_back([this] { Work(); });
+}
+
+WorkerApp::~WorkerApp() {
+  Stop();
+  for (auto& t : threads_) t.join();
+  dds_->requests.reset();
+}
+
+void WorkerApp::Stop() {
+  stop_ = true;
+  cv_.notify_all();
+}
+
+void WorkerApp::Run() {
+  std::cerr << "evogait-simulator " << config_.worker_id << ": " << config_.threads << " threads, "
+            << (dds_->participant.profiles_loaded() ? "XML QoS profiles" : "built-in QoS (no profile file)") << "\n";
+  while (!stop_) {
+    PublishStatus();
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_for(lock, std::chrono::duration<double>(config_.status_period_s), [this] { return stop_.load(); });
+  }
+  PublishStatus();
+}
+
+void WorkerApp::PublishStatus() {
+  msg::WorkerStatus s;
+  s.worker_id(config_.worker_id);
+  s.host(HostName());
+  s.capacity(config_.threads);
+  s.busy(busy_.load());
+  s.completed(completed_.load());
+  const double up = NowS() - started_s_;
+  s.evaluations_per_s(up > 0 ? static_cast<double>(completed_.load()) / up : 0.0);
+  s.protocol_version(dds::kProtocolVersion);
+  dds_->status.Write(s);
+}
+
+void WorkerApp::Work() {
+  while (true) {
+    std::shared_ptr<Job> job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      cv_.wait(lock, [this] { return stop_ || !queue_.empty(); });
+      if (stop_) return;
+      job = queue_.front();
+      queue_.pop_front();
+    }
+    ++busy_;
+    const auto& req = job->request;
+    msg::EvaluationResult out;
+    out.request_id(req.request_id());
+    out.worker_id(config_.worker_id);
+    const double start = NowS();
+    try {
+      if (req.protocol_version() != dds::kProtocolVersion)
+        ThrowInvalid("protocol_version: " + std::to_string(req.protocol_version()) + " is not supported (expected " +
+                     std::to_string(dds::kProtocolVersion) + ")");
+      const auto options = sim::TrialOptionsFromJson(
+          req.trial_options_json().empty() ? nlohmann::json::object() : ParseJson(req.trial_options_json(), "trial_options_json"),
+          "trial");
+      const gait::Genome genome = dds::FromMsg(req.genes());
+      sim::Trajectory trajectory;
+      const auto result = sim::EvaluateGait(*model_, genome, options, req.record() ? &trajectory : nullptr);
+      dds::FillResult(result, out);
+      if (req.record()) out.trajectory_json(sim::ToJson(trajectory).dump());
+      out.ok(true);
+    } catch (const std::exception& e) {
+      out.ok(false);
+      out.error(e.what());
+    }
+    out.wall_time_s(NowS() - start);
+    --busy_;
+    ++completed_;
+    if (!dds_->results.Write(out)) std::cerr << "evogait-simulator: could not publish result " << req.request_id() << "\n";
+  }
+}
+
+}  // namespace evogait::simulator
