@@ -5,3 +5,7 @@ add_dependencies(sim_cli_tests evogait-sim)
 evogait_add_test(evolve_cli_tests SOURCES evolve_cli_test.cpp LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(evolve_cli_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")
 add_dependencies(evolve_cli_tests evogait-evolve evogait-sim)
+
+evogait_add_test(distributed_tests SOURCES distributed_test.cpp LIBS evogait_experiment)
+target_compile_definitions(distributed_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")
+add_dependencies(distributed_tests evogait-evolution evogait-simulator)

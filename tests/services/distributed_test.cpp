@@ -1,0 +1,165 @@
+// The distributed system with real processes on loopback DDS: an evolution service, simulator
+// workers, a real SQLite file. Failures are real SIGKILLs.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "evogait/experiment/experiment_config.h"
+#include "evogait/experiment/runner.h"
+#include "evogait/store/store.h"
+#include "service_process.h"
+
+namespace {
+
+using evogait::experiment::ExperimentConfig;
+namespace fs = std::filesystem;
+
+class Distributed : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("evogait-dist-" + std::to_string(getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    db_ = (dir_ / "results.sqlite").string();
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  std::string Log(const std::string& name) const { return (dir_ / (name + ".log")).string(); }
+
+  static ExperimentConfig Config(int population, int generations) {
+    ExperimentConfig c;
+    c.name = "distributed";
+    c.algorithm = "ga";
+    c.population_size = population;
+    c.generations = generations;
+    c.seed = 21;
+    c.initial = "stance";
+    c.trial.duration_s = 2.0;
+    c.trial.settle_s = 0.5;
+    return c;
+  }
+  std::int64_t Submit(const ExperimentConfig& c) {
+    auto s = evogait::store::Store::Open(db_);
+    return s->CreateExperiment(c.name, c.algorithm, evogait::experiment::ToJson(c).dump(), static_cast<std::int64_t>(c.seed),
+                               evogait::experiment::PlannedEvaluations(c));
+  }
+  long long Stored(std::int64_t id) {
+    try {
+      auto s = evogait::store::Store::Open(db_);
+      return s->GetExperiment(id)->evaluations_done;
+    } catch (...) {
+      return -1;
+    }
+  }
+  std::string Status(std::int64_t id) {
+    auto s = evogait::store::Store::Open(db_);
+    return s->GetExperiment(id)->status;
+  }
+  // The best genome and fitness the in-process runner finds for the same configuration.
+  nlohmann::json Reference(const ExperimentConfig& c) {
+    const std::string path = (dir_ / "reference.sqlite").string();
+    auto s = evogait::store::Store::Open(path);
+    const auto id = s->CreateExperiment(c.name, c.algorithm, evogait::experiment::ToJson(c).dump(), 0,
+                                        evogait::experiment::PlannedEvaluations(c));
+    evogait::experiment::LocalEvaluator ev(evogait::sim::SimModel::LoadFile(evogait::sim::SimModel::DefaultUrdfPath()), 2, "ref");
+    evogait::experiment::RunExperiment(*s, id, ev);
+    return evogait::experiment::Summary(*s, id)["best"];
+  }
+  void ExpectExactlyOnce(std::int64_t id, long long total) {
+    auto s = evogait::store::Store::Open(db_);
+    evogait::store::EvaluationQuery q;
+    q.limit = 100000;
+    const auto rows = s->Evaluations(id, q);
+    EXPECT_EQ(static_cast<long long>(rows.size()), total);
+    std::set<std::pair<int, int>> keys;
+    for (const auto& r : rows) keys.insert({r.generation, r.individual});
+    EXPECT_EQ(static_cast<long long>(keys.size()), total);
+  }
+
+  fs::path dir_;
+  std::string db_;
+};
+
+// Two simulator processes share a whole experiment; the result equals the in-process runner's.
+TEST_F(Distributed, TwoWorkersRunAnExperimentLikeTheLocalRunner) {
+  const auto c = Config(8, 4);
+  const auto id = Submit(c);
+  ServiceProcess evolution("evogait-evolution", {"--db", db_, "--poll", "0.2"}, Log("evolution"));
+  ServiceProcess a("evogait-simulator", {"--threads", "1", "--id", "worker-a"}, Log("a"));
+  ServiceProcess b("evogait-simulator", {"--threads", "1", "--id", "worker-b"}, Log("b"));
+  ASSERT_TRUE(WaitFor([&] { return Status(id) == "completed"; }, 120)) << Status(id);
+  ExpectExactlyOnce(id, 32);
+  auto s = evogait::store::Store::Open(db_);
+  std::set<std::string> workers;
+  evogait::store::EvaluationQuery q;
+  q.limit = 1000;
+  for (const auto& r : s->Evaluations(id, q)) workers.insert(r.worker);
+  EXPECT_TRUE(workers.count("worker-a")) << "worker-a got no trials";
+  EXPECT_TRUE(workers.count("worker-b")) << "worker-b got no trials";
+  const auto best = evogait::experiment::Summary(*s, id)["best"];
+  const auto ref = Reference(c);
+  EXPECT_EQ(best["genome"], ref["genome"]);
+  EXPECT_EQ(best["fitness"], ref["fitness"]);
+}
+
+// A simulator killed with SIGKILL mid-run: its trials go to the other worker and the experiment
+// completes with every evaluation stored exactly once.
+TEST_F(Distributed, KillingAWorkerLosesNothing) {
+  const auto c = Config(8, 5);
+  const auto id = Submit(c);
+  ServiceProcess evolution("evogait-evolution", {"--db", db_, "--poll", "0.2", "--worker-timeout", "1.5"}, Log("evolution"));
+  ServiceProcess a("evogait-simulator", {"--threads", "1", "--id", "victim"}, Log("victim"));
+  ServiceProcess b("evogait-simulator", {"--threads", "1", "--id", "survivor"}, Log("survivor"));
+  ASSERT_TRUE(WaitFor([&] { return Stored(id) >= 6; }, 120));
+  a.Kill();
+  ASSERT_TRUE(WaitFor([&] { return Status(id) == "completed"; }, 180)) << Status(id);
+  ExpectExactlyOnce(id, 40);
+  const auto ref = Reference(c);
+  auto s = evogait::store::Store::Open(db_);
+  EXPECT_EQ(evogait::experiment::Summary(*s, id)["best"]["fitness"], ref["fitness"]);
+}
+
+// The evolution service killed with SIGKILL mid-run and restarted finishes the experiment with
+// the same result as an uninterrupted run.
+TEST_F(Distributed, KillingTheEvolutionServiceAndRestartingGivesTheSameResult) {
+  const auto c = Config(8, 5);
+  const auto id = Submit(c);
+  ServiceProcess a("evogait-simulator", {"--threads", "1", "--id", "w1"}, Log("w1"));
+  ServiceProcess b("evogait-simulator", {"--threads", "1", "--id", "w2"}, Log("w2"));
+  {
+    ServiceProcess evolution("evogait-evolution", {"--db", db_, "--poll", "0.2"}, Log("evolution1"));
+    ASSERT_TRUE(WaitFor([&] { return Stored(id) >= 13; }, 120));
+    evolution.Kill();
+  }
+  const long long before = Stored(id);
+  EXPECT_LT(before, 40);
+  ServiceProcess evolution("evogait-evolution", {"--db", db_, "--poll", "0.2"}, Log("evolution2"));
+  ASSERT_TRUE(WaitFor([&] { return Status(id) == "completed"; }, 180)) << Status(id);
+  ExpectExactlyOnce(id, 40);
+  const auto ref = Reference(c);
+  auto s = evogait::store::Store::Open(db_);
+  const auto best = evogait::experiment::Summary(*s, id)["best"];
+  EXPECT_EQ(best["genome"], ref["genome"]);
+  EXPECT_EQ(best["fitness"], ref["fitness"]);
+}
+
+// Two experiments at once share the workers: both make progress and both complete.
+TEST_F(Distributed, ExperimentsShareTheWorkers) {
+  const auto first = Submit(Config(6, 3));
+  auto c = Config(6, 3);
+  c.seed = 22;
+  const auto second = Submit(c);
+  ServiceProcess evolution("evogait-evolution", {"--db", db_, "--poll", "0.2"}, Log("evolution"));
+  ServiceProcess a("evogait-simulator", {"--threads", "1", "--id", "only"}, Log("only"));
+  // While the first is not finished, the second must already have stored evaluations.
+  ASSERT_TRUE(WaitFor([&] { return Stored(first) >= 6 || Status(first) == "completed"; }, 120));
+  EXPECT_GT(Stored(second), 0);
+  ASSERT_TRUE(WaitFor([&] { return Status(first) == "completed" && Status(second) == "completed"; }, 180));
+  ExpectExactlyOnce(first, 18);
+  ExpectExactlyOnce(second, 18);
+}
+
+}  // namespace
