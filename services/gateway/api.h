@@ -1,0 +1,50 @@
+// The gateway's HTTP/JSON API over the experiment database (routes under /api/v1, reference in
+// docs/api.md, machine-readable at GET /api/v1/openapi.json). Experiments are submitted,
+// listed, inspected and cancelled through the database, which the evolution service polls;
+// single evaluations run on the simulator farm.
+//
+// The server runs on its own thread pool. Each request borrows a database connection from a
+// pool (a store::Store is one SQLite connection and is never shared by two threads at once).
+// Every error response is {"error": "<message naming the problem>"} with a 4xx/5xx status.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "farm.h"
+
+namespace evogait::gateway {
+
+struct GatewayOptions {
+  std::string db_path;
+  std::string bind_address = "127.0.0.1";
+  int port = 8080;           // 0 = an ephemeral port chosen at Start()
+  std::string bearer_token;  // empty = no authentication on POST routes
+  std::size_t max_body_bytes = 1 << 20;
+  double evaluation_timeout_s = 120;  // POST /evaluations: how long the farm may take
+};
+
+class Gateway {
+ public:
+  Gateway(GatewayOptions options, Farm& farm);
+  ~Gateway();  // stops the server
+  Gateway(const Gateway&) = delete;
+  Gateway& operator=(const Gateway&) = delete;
+
+  // Binds and starts serving on a background thread; returns once the socket is listening.
+  // Throws Error(kInternal) when the address cannot be bound (e.g. the port is in use),
+  // Error(kInvalidArgument) for a port outside [0, 65535] or a zero body limit, and
+  // Error(kFailedPrecondition) when called a second time.
+  void Start();
+  // The port actually bound (the ephemeral one when options.port was 0); 0 before Start().
+  int port() const;
+  // Stops accepting, finishes the requests in progress and joins the server thread. Idempotent.
+  void Stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace evogait::gateway

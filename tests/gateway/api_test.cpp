@@ -1,0 +1,905 @@
+#include "api.h"
+
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <netinet/in.h>
+#include <sqlite3.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include "evogait/common/error.h"
+#include "evogait/common/json_fields.h"
+#include "evogait/experiment/experiment_config.h"
+#include "evogait/experiment/runner.h"
+#include "evogait/sim/trial_json.h"
+#include "evogait/store/store.h"
+#include "temp_dir.h"
+
+namespace evogait::gateway {
+namespace {
+
+using nlohmann::json;
+
+std::shared_ptr<const sim::SimModel> Nao() {
+  static const auto model = sim::SimModel::LoadFile(sim::SimModel::DefaultUrdfPath());
+  return model;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+json WalkingGenome() {
+  return ParseJson(ReadText(std::string(EVOGAIT_CONFIG_DIR) + "/genomes/walking.json"), "walking");
+}
+
+json SmallExperiment(const std::string& name = "small") {
+  return {{"name", name},       {"algorithm", "ga"}, {"population_size", 4},
+          {"generations", 3},   {"seed", 11},        {"trial", {{"duration_s", 1}}},
+          {"initial", "stance"}};
+}
+
+// A LocalFarm that also records the notifications it gets, and can be told to throw.
+class TestFarm : public Farm {
+ public:
+  TestFarm() : local_(Nao(), 2, "local-test") {}
+  std::vector<WorkerInfo> Workers() override { return local_.Workers(); }
+  FarmEvaluation Evaluate(const gait::Genome& genome, const sim::TrialOptions& options, bool record,
+                          double timeout_s) override {
+    if (evaluate_error) throw Error(*evaluate_error, "farm says no");
+    last_timeout_s = timeout_s;
+    return local_.Evaluate(genome, options, record, timeout_s);
+  }
+  void NotifySubmitted(std::int64_t id) override {
+    submitted.push_back(id);
+    if (throw_on_notify) throw Error(ErrorCode::kInternal, "no evolution service");
+  }
+  void NotifyCancelled(std::int64_t id) override {
+    cancelled.push_back(id);
+    if (throw_on_notify) throw std::runtime_error("no evolution service");
+  }
+
+  std::vector<std::int64_t> submitted, cancelled;
+  bool throw_on_notify = false;
+  std::optional<ErrorCode> evaluate_error;
+  double last_timeout_s = 0;
+
+ private:
+  LocalFarm local_;
+};
+
+// Row counts and statuses of every table, to prove a request changed nothing.
+std::string Snapshot(const std::string& db_path) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(db_path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(
+      db,
+      "SELECT (SELECT COUNT(*) FROM experiments), (SELECT COUNT(*) FROM evaluations), "
+      "(SELECT COUNT(*) FROM generations), "
+      "(SELECT COALESCE(group_concat(id || ':' || status || ':' || COALESCE(finished_at, ''), "
+      "','), '') "
+      "FROM experiments)",
+      -1, &s, nullptr);
+  std::string out;
+  if (sqlite3_step(s) == SQLITE_ROW) {
+    out = std::to_string(sqlite3_column_int64(s, 0)) + " experiments, " +
+          std::to_string(sqlite3_column_int64(s, 1)) + " evaluations, " +
+          std::to_string(sqlite3_column_int64(s, 2)) + " generations; " +
+          reinterpret_cast<const char*>(sqlite3_column_text(s, 3));
+  }
+  sqlite3_finalize(s);
+  sqlite3_close(db);
+  return out;
+}
+
+void Exec(const std::string& db_path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(db_path.c_str(), &db), SQLITE_OK);
+  sqlite3_busy_timeout(db, 10000);
+  char* err = nullptr;
+  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
+  sqlite3_free(err);
+  sqlite3_close(db);
+}
+
+store::EvaluationRow Row(std::int64_t experiment, int generation, int individual, double fitness,
+                         bool fell = false) {
+  store::EvaluationRow r;
+  r.experiment_id = experiment;
+  r.generation = generation;
+  r.individual = individual;
+  r.genes = gait::ToVector(gait::GenomeFromJson(WalkingGenome()));
+  r.genes[0] = 0.1 + 0.2 * individual / 7.0;  // full-precision values that do not print short
+  r.distance_m = fitness * 3;
+  r.speed_mps = fitness;
+  r.fell = fell;
+  r.fall_time_s = fell ? 0.5 : -1;
+  r.fitness = fitness;
+  r.gait_time_s = 1;
+  r.sim_time_s = 1.2;
+  r.wall_time_s = 0.25;
+  r.worker = "w,\"1\"";  // needs CSV quoting
+  return r;
+}
+
+struct Reply {
+  int status = 0;
+  std::string content_type;
+  std::string body;
+  httplib::Headers headers;
+  json Json() const { return json::parse(body); }
+};
+
+std::string Header(const Reply& r, const std::string& key) {
+  auto it = r.headers.find(key);
+  return it == r.headers.end() ? "" : it->second;
+}
+
+// An HTTP/1.1 request on a plain socket, for requests httplib::Client cannot make (no
+// Content-Type on a body, a malformed request line). Returns the raw response, read up to the
+// end of its Content-Length.
+std::string RawRequest(int port, const std::string& request) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
+  EXPECT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
+  EXPECT_EQ(send(fd, request.data(), request.size(), 0), static_cast<ssize_t>(request.size()));
+  std::string out;
+  char buf[4096];
+  ssize_t n;
+  while ((n = recv(fd, buf, sizeof(buf), 0)) > 0) {
+    out.append(buf, static_cast<std::size_t>(n));
+    const auto end = out.find("\r\n\r\n");
+    if (end == std::string::npos) continue;
+    const auto cl = out.find("Content-Length: ");
+    const std::size_t length = cl < end ? std::stoul(out.substr(cl + 16)) : 0;
+    if (out.size() >= end + 4 + length) break;
+  }
+  close(fd);
+  return out;
+}
+
+class GatewayTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Db();  // creates the database file
+    StartGateway({});
+  }
+  void TearDown() override {
+    gateway_.reset();  // stops before the farm and the directory go
+  }
+
+  void StartGateway(const std::string& token, std::size_t max_body = 1 << 20) {
+    gateway_.reset();
+    GatewayOptions o;
+    o.db_path = db_path_;
+    o.port = 0;
+    o.bearer_token = token;
+    o.max_body_bytes = max_body;
+    o.evaluation_timeout_s = 77;
+    gateway_ = std::make_unique<Gateway>(o, farm_);
+    gateway_->Start();
+    client_ = std::make_unique<httplib::Client>("127.0.0.1", gateway_->port());
+    client_->set_read_timeout(120);
+    client_->set_write_timeout(120);
+  }
+
+  Reply Call(const std::string& method, const std::string& path, const std::string& body = "",
+             const std::string& content_type = "application/json", httplib::Headers headers = {}) {
+    httplib::Request req;
+    req.method = method;
+    req.path = path;
+    req.headers = std::move(headers);
+    req.body = body;
+    if (!body.empty() && !content_type.empty()) req.headers.emplace("Content-Type", content_type);
+    auto res = client_->send(req);
+    Reply r;
+    if (!res) {
+      ADD_FAILURE() << method << " " << path << ": no response (" << httplib::to_string(res.error())
+                    << ")";
+      return r;
+    }
+    r.status = res->status;
+    r.content_type = res->get_header_value("Content-Type");
+    r.body = res->body;
+    r.headers = res->headers;
+    return r;
+  }
+  Reply Get(const std::string& path, httplib::Headers headers = {}) {
+    return Call("GET", path, "", "", headers);
+  }
+  Reply Post(const std::string& path, const json& body, httplib::Headers headers = {}) {
+    return Call("POST", path, body.dump(), "application/json", std::move(headers));
+  }
+
+  std::unique_ptr<store::Store> Db() { return store::Store::Open(db_path_); }
+
+  std::int64_t Insert(const json& config, const std::string& status = "queued") {
+    const auto c = experiment::ExperimentConfigFromJson(config);
+    auto s = Db();
+    const auto id =
+        s->CreateExperiment(c.name, c.algorithm, experiment::ToJson(c).dump(),
+                            static_cast<std::int64_t>(c.seed), experiment::PlannedEvaluations(c));
+    if (status != "queued") s->SetStatus(id, status);
+    return id;
+  }
+
+  TempDir dir_;
+  std::string db_path_ = dir_.File("gateway.sqlite");
+  TestFarm farm_;
+  std::unique_ptr<Gateway> gateway_;
+  std::unique_ptr<httplib::Client> client_;
+};
+
+void ExpectJsonError(const Reply& r, int status, const std::string& fragment) {
+  EXPECT_EQ(r.status, status) << r.body;
+  EXPECT_EQ(r.content_type, "application/json") << r.body;
+  const json j = json::parse(r.body, nullptr, false);
+  ASSERT_TRUE(j.is_object()) << r.body;
+  ASSERT_TRUE(j.contains("error") && j["error"].is_string()) << r.body;
+  EXPECT_NE(j["error"].get<std::string>().find(fragment), std::string::npos)
+      << "error \"" << j["error"].get<std::string>() << "\" does not mention \"" << fragment
+      << "\"";
+}
+
+}  // namespace
+
+// A submission answers 201 with the id and location, and the experiment is stored as queued
+// with its validated configuration before the response, even when notifying fails.
+TEST_F(GatewayTest, SubmitStoresAQueuedExperiment) {
+  farm_.throw_on_notify = true;
+  const auto r = Post("/api/v1/experiments", SmallExperiment("walker"));
+  ASSERT_EQ(r.status, 201) << r.body;
+  EXPECT_EQ(r.content_type, "application/json");
+  const json j = r.Json();
+  const auto id = j["id"].get<std::int64_t>();
+  EXPECT_EQ(j["status"], "queued");
+  EXPECT_EQ(j["location"], "/api/v1/experiments/" + std::to_string(id));
+  EXPECT_EQ(Header(r, "Location"), "/api/v1/experiments/" + std::to_string(id));
+  EXPECT_EQ(farm_.submitted, std::vector<std::int64_t>{id});
+
+  const auto row = Db()->GetExperiment(id);
+  ASSERT_TRUE(row.has_value());
+  EXPECT_EQ(row->status, "queued");
+  EXPECT_EQ(row->name, "walker");
+  EXPECT_EQ(row->algorithm, "ga");
+  EXPECT_EQ(row->seed, 11);
+  EXPECT_EQ(row->evaluations_total, 12);
+  const json stored = json::parse(row->config_json);
+  EXPECT_EQ(stored,
+            experiment::ToJson(experiment::ExperimentConfigFromJson(SmallExperiment("walker"))));
+}
+
+// The list is newest first, filters by status and pages with limit and offset.
+TEST_F(GatewayTest, ListFiltersAndPages) {
+  std::vector<std::int64_t> ids;
+  for (int i = 0; i < 5; ++i)
+    ids.push_back(Insert(SmallExperiment("e" + std::to_string(i)), i % 2 ? "running" : "queued"));
+
+  const json all = Get("/api/v1/experiments").Json();
+  EXPECT_EQ(all["total"], 5);
+  EXPECT_EQ(all["limit"], 50);
+  EXPECT_EQ(all["offset"], 0);
+  ASSERT_EQ(all["experiments"].size(), 5u);
+  EXPECT_EQ(all["experiments"][0]["id"], ids[4]);
+  EXPECT_EQ(all["experiments"][0]["name"], "e4");
+  EXPECT_EQ(all["experiments"][0]["evaluations_total"], 12);
+  EXPECT_TRUE(all["experiments"][0]["best_fitness"].is_null());
+
+  const json page = Get("/api/v1/experiments?limit=2&offset=1").Json();
+  EXPECT_EQ(page["total"], 5);
+  ASSERT_EQ(page["experiments"].size(), 2u);
+  EXPECT_EQ(page["experiments"][0]["id"], ids[3]);
+  EXPECT_EQ(page["experiments"][1]["id"], ids[2]);
+
+  const json running = Get("/api/v1/experiments?status=running").Json();
+  EXPECT_EQ(running["total"], 2);
+  ASSERT_EQ(running["experiments"].size(), 2u);
+  for (const auto& e : running["experiments"]) EXPECT_EQ(e["status"], "running");
+  EXPECT_EQ(running["experiments"][0]["id"], ids[3]);
+  EXPECT_EQ(running["experiments"][1]["id"], ids[1]);
+}
+
+// Progress counts stored evaluations and finished generations, and the rate is taken over the
+// newest minute of evaluation time stamps only.
+TEST_F(GatewayTest, GetReportsProgressFromStoredEvaluations) {
+  const auto id = Insert(SmallExperiment("progress"), "running");
+  {
+    auto s = Db();
+    for (int i = 0; i < 6; ++i)
+      ASSERT_TRUE(s->InsertEvaluation(Row(id, i / 4, i % 4, 0.1 * (i + 1))));
+    s->InsertGeneration({id, 0, 0.4, 0.25, 0.1, 0.05, 4, ""});
+  }
+  // One evaluation long ago, then five two seconds apart: 4 intervals over 8 s.
+  Exec(db_path_,
+       "UPDATE evaluations SET created_at = CASE individual + 4 * generation "
+       "WHEN 0 THEN '2024-01-01T11:58:00.000Z' WHEN 1 THEN '2024-01-01T12:00:00.000Z' "
+       "WHEN 2 THEN '2024-01-01T12:00:02.000Z' WHEN 3 THEN '2024-01-01T12:00:04.000Z' "
+       "WHEN 4 THEN '2024-01-01T12:00:06.000Z' ELSE '2024-01-01T12:00:08.000Z' END");
+
+  const auto r = Get("/api/v1/experiments/" + std::to_string(id));
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json j = r.Json();
+  EXPECT_EQ(j["id"], id);
+  EXPECT_EQ(j["name"], "progress");
+  EXPECT_EQ(j["algorithm"], "ga");
+  EXPECT_EQ(j["status"], "running");
+  EXPECT_FALSE(j.contains("error"));
+  EXPECT_EQ(j["config"]["population_size"], 4);
+  EXPECT_TRUE(j["started_at"].is_string());
+  EXPECT_TRUE(j["finished_at"].is_null());
+  const json& p = j["progress"];
+  EXPECT_EQ(p["evaluations_done"], 6);
+  EXPECT_EQ(p["evaluations_total"], 12);
+  EXPECT_EQ(p["generation"], 1);
+  EXPECT_EQ(p["generations"], 3);
+  EXPECT_DOUBLE_EQ(p["best_fitness"].get<double>(), 0.6);
+  EXPECT_DOUBLE_EQ(p["evaluations_per_s"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(p["eta_s"].get<double>(), 12.0);
+}
+
+// An experiment with no evaluations has no rate, no best and no estimate; a failed one shows its
+// error.
+TEST_F(GatewayTest, GetWithoutEvaluationsHasNullProgressFields) {
+  const auto id = Insert(SmallExperiment());
+  const json j = Get("/api/v1/experiments/" + std::to_string(id)).Json();
+  EXPECT_EQ(j["status"], "queued");
+  EXPECT_TRUE(j["started_at"].is_null());
+  EXPECT_EQ(j["progress"]["evaluations_done"], 0);
+  EXPECT_EQ(j["progress"]["generation"], 0);
+  EXPECT_TRUE(j["progress"]["best_fitness"].is_null());
+  EXPECT_EQ(j["progress"]["evaluations_per_s"], 0.0);
+  EXPECT_TRUE(j["progress"]["eta_s"].is_null());
+
+  Db()->SetStatus(id, "failed", "stored configuration is invalid");
+  const json f = Get("/api/v1/experiments/" + std::to_string(id)).Json();
+  EXPECT_EQ(f["status"], "failed");
+  EXPECT_EQ(f["error"], "stored configuration is invalid");
+  EXPECT_TRUE(f["finished_at"].is_string());
+}
+
+// Cancelling a queued experiment answers 200 with it cancelled and notifies the farm; cancelling
+// it again, or a completed one, answers 409 and changes nothing.
+TEST_F(GatewayTest, CancelThenConflict) {
+  const auto id = Insert(SmallExperiment());
+  const auto done = Insert(SmallExperiment(), "completed");
+  farm_.throw_on_notify = true;
+  const auto r = Post("/api/v1/experiments/" + std::to_string(id) + "/cancel", json::object());
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(r.Json()["status"], "cancelled");
+  EXPECT_EQ(r.Json()["id"], id);
+  EXPECT_EQ(Db()->GetExperiment(id)->status, "cancelled");
+  EXPECT_EQ(farm_.cancelled, std::vector<std::int64_t>{id});
+
+  const std::string before = Snapshot(db_path_);
+  ExpectJsonError(Call("POST", "/api/v1/experiments/" + std::to_string(id) + "/cancel"), 409,
+                  "cancelled");
+  ExpectJsonError(Call("POST", "/api/v1/experiments/" + std::to_string(done) + "/cancel"), 409,
+                  "completed");
+  EXPECT_EQ(Snapshot(db_path_), before);
+  EXPECT_EQ(farm_.cancelled.size(), 1u);
+}
+
+// A running experiment can be cancelled too.
+TEST_F(GatewayTest, CancelRunning) {
+  const auto id = Insert(SmallExperiment(), "running");
+  EXPECT_EQ(Call("POST", "/api/v1/experiments/" + std::to_string(id) + "/cancel").status, 200);
+  EXPECT_EQ(Db()->GetExperiment(id)->status, "cancelled");
+}
+
+// The generation log comes back in order with every statistic.
+TEST_F(GatewayTest, Generations) {
+  const auto id = Insert(SmallExperiment(), "running");
+  EXPECT_EQ(Get("/api/v1/experiments/" + std::to_string(id) + "/generations").Json()["generations"],
+            json::array());
+  {
+    auto s = Db();
+    s->InsertGeneration({id, 1, 0.9, 0.5, 0.2, 0.03, 4, ""});
+    s->InsertGeneration({id, 0, 0.7, 0.4, 0.1, 0.05, 4, ""});
+  }
+  const json g =
+      Get("/api/v1/experiments/" + std::to_string(id) + "/generations").Json()["generations"];
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_EQ(g[0]["generation"], 0);
+  EXPECT_EQ(g[1]["generation"], 1);
+  EXPECT_EQ(g[1]["best_fitness"], 0.9);
+  EXPECT_EQ(g[1]["mean_fitness"], 0.5);
+  EXPECT_EQ(g[1]["worst_fitness"], 0.2);
+  EXPECT_EQ(g[1]["diversity"], 0.03);
+  EXPECT_EQ(g[1]["evaluations"], 4);
+  EXPECT_TRUE(g[1]["finished_at"].is_string());
+}
+
+// Evaluations as JSON: filters, sort, order and paging select the same rows the store does.
+TEST_F(GatewayTest, EvaluationsJson) {
+  const auto id = Insert(SmallExperiment(), "running");
+  {
+    auto s = Db();
+    const double fitness[] = {0.3, 0.9, 0.1, 0.5, 0.7, 0.2, 0.8, 0.4};
+    for (int i = 0; i < 8; ++i) s->InsertEvaluation(Row(id, i / 4, i % 4, fitness[i], i == 5));
+  }
+  const std::string base = "/api/v1/experiments/" + std::to_string(id) + "/evaluations";
+  const json all = Get(base).Json();
+  EXPECT_EQ(all["total"], 8);
+  EXPECT_EQ(all["limit"], 100);
+  ASSERT_EQ(all["evaluations"].size(), 8u);
+  EXPECT_EQ(all["evaluations"][0], experiment::EvaluationToJson(Db()->Evaluations(id, {})[0]));
+
+  const json top = Get(base + "?sort=fitness&order=desc&limit=2&offset=1").Json();
+  EXPECT_EQ(top["total"], 8);
+  ASSERT_EQ(top["evaluations"].size(), 2u);
+  EXPECT_EQ(top["evaluations"][0]["fitness"], 0.8);
+  EXPECT_EQ(top["evaluations"][1]["fitness"], 0.7);
+
+  const json g1 = Get(base + "?generation=1&fell=false&min_fitness=0.4").Json();
+  EXPECT_EQ(g1["total"],
+            3);  // 0.7, 0.8, 0.4; the fallen 0.2 and everything of generation 0 excluded
+  for (const auto& e : g1["evaluations"]) {
+    EXPECT_EQ(e["generation"], 1);
+    EXPECT_EQ(e["indicators"]["fell"], false);
+    EXPECT_GE(e["fitness"].get<double>(), 0.4);
+  }
+  const json fallen = Get(base + "?fell=true").Json();
+  ASSERT_EQ(fallen["total"], 1);
+  EXPECT_EQ(fallen["evaluations"][0]["fitness"], 0.2);
+}
+
+// Evaluations as CSV: the documented header, one line per row, and genes that round-trip bit for
+// bit through the text; asked for by format=csv or by the Accept header.
+TEST_F(GatewayTest, EvaluationsCsv) {
+  const auto id = Insert(SmallExperiment(), "running");
+  for (int i = 0; i < 3; ++i) Db()->InsertEvaluation(Row(id, 0, i, 0.1 * i));
+  const auto stored = Db()->Evaluations(id, {});
+
+  const auto r = Get("/api/v1/experiments/" + std::to_string(id) + "/evaluations?format=csv");
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(r.content_type, "text/csv");
+  std::istringstream lines(r.body);
+  std::string header;
+  std::getline(lines, header);
+  EXPECT_EQ(header,
+            "id,experiment_id,generation,individual,frequency_hz,hip_pitch_amplitude_deg,hip_pitch_"
+            "offset_deg,"
+            "knee_pitch_amplitude_deg,knee_pitch_phase_rad,knee_pitch_offset_deg,ankle_pitch_"
+            "amplitude_deg,"
+            "ankle_pitch_phase_rad,ankle_pitch_offset_deg,swing_amplitude,distance_m,speed_mps,"
+            "lateral_deviation_m,"
+            "accumulated_deviation_m,fell,fall_time_s,gait_time_s,max_tilt_deg,min_torso_height_m,"
+            "fitness,"
+            "sim_time_s,wall_time_s,worker,created_at");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(lines, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 3u);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    std::vector<std::string> cells;
+    std::stringstream ss(rows[k]);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    ASSERT_GE(cells.size(), 14u);
+    EXPECT_EQ(cells[0], std::to_string(stored[k].id));
+    for (std::size_t g = 0; g < store::kGenes; ++g) {
+      const double parsed = std::strtod(cells[4 + g].c_str(), nullptr);
+      EXPECT_EQ(std::memcmp(&parsed, &stored[k].genes[g], sizeof(double)), 0)
+          << "gene " << g << " printed as " << cells[4 + g];
+    }
+    EXPECT_NE(rows[k].find(",\"w,\"\"1\"\"\","), std::string::npos) << rows[k];  // quoted worker
+  }
+  EXPECT_NE(stored[1].genes[0], std::strtod(std::to_string(stored[1].genes[0]).c_str(), nullptr))
+      << "the gene chosen must not survive six-digit printing";
+
+  const auto by_accept =
+      Get("/api/v1/experiments/" + std::to_string(id) + "/evaluations", {{"Accept", "text/csv"}});
+  EXPECT_EQ(by_accept.content_type, "text/csv");
+  EXPECT_EQ(by_accept.body, r.body);
+  EXPECT_EQ(Header(by_accept, "X-Total-Count"), "3");
+}
+
+// The best evaluation is 404 until one is stored, then the highest fitness.
+TEST_F(GatewayTest, BestIs404ThenTheFittest) {
+  const auto id = Insert(SmallExperiment(), "running");
+  const std::string path = "/api/v1/experiments/" + std::to_string(id) + "/best";
+  ExpectJsonError(Get(path), 404, "no evaluations");
+  for (int i = 0; i < 4; ++i) Db()->InsertEvaluation(Row(id, 0, i, i == 2 ? 0.95 : 0.1 * i));
+  const auto r = Get(path);
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(r.Json()["fitness"], 0.95);
+  EXPECT_EQ(r.Json()["individual"], 2);
+  EXPECT_EQ(r.Json(), experiment::EvaluationToJson(*Db()->Best(id)));
+}
+
+// A single evaluation returns the simulator's own indicators and fitness, without a trajectory
+// unless asked, and passes the configured timeout to the farm.
+TEST_F(GatewayTest, EvaluateWithoutRecord) {
+  const std::string before = Snapshot(db_path_);
+  const auto r =
+      Post("/api/v1/evaluations", {{"genome", WalkingGenome()}, {"trial", {{"duration_s", 1}}}});
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json j = r.Json();
+  sim::TrialOptions o;
+  o.duration_s = 1;
+  const auto direct = sim::EvaluateGait(*Nao(), gait::GenomeFromJson(WalkingGenome()), o);
+  EXPECT_EQ(j["indicators"], sim::ToJson(direct));
+  EXPECT_EQ(j["fitness"].get<double>(), direct.fitness);
+  EXPECT_EQ(j["worker"], "local-test");
+  EXPECT_GE(j["wall_time_s"].get<double>(), 0.0);
+  EXPECT_FALSE(j.contains("trajectory"));
+  EXPECT_EQ(farm_.last_timeout_s, 77);
+  EXPECT_EQ(Snapshot(db_path_), before);  // single evaluations are not stored
+}
+
+// With record the response carries the recorded trajectory.
+TEST_F(GatewayTest, EvaluateWithRecord) {
+  const auto r =
+      Post("/api/v1/evaluations", {{"genome", WalkingGenome()},
+                                   {"trial", {{"duration_s", 1}, {"record_rate_hz", 20}}},
+                                   {"record", true}});
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json j = r.Json();
+  ASSERT_TRUE(j.contains("trajectory"));
+  EXPECT_EQ(j["trajectory"]["rate_hz"], 20);
+  EXPECT_FALSE(j["trajectory"]["frames"].empty());
+  EXPECT_EQ(j["trajectory"]["frames"][0]["position_m"].size(), 3u);
+}
+
+// Farm failures map onto 503 (no worker), 504 (timeout) and 400 (rejected).
+TEST_F(GatewayTest, EvaluateMapsFarmErrors) {
+  const json body = {{"genome", WalkingGenome()}, {"trial", {{"duration_s", 1}}}};
+  farm_.evaluate_error = ErrorCode::kFailedPrecondition;
+  ExpectJsonError(Post("/api/v1/evaluations", body), 503, "farm says no");
+  farm_.evaluate_error = ErrorCode::kResourceExhausted;
+  ExpectJsonError(Post("/api/v1/evaluations", body), 504, "farm says no");
+  farm_.evaluate_error = ErrorCode::kInvalidArgument;
+  ExpectJsonError(Post("/api/v1/evaluations", body), 400, "farm says no");
+}
+
+// The workers route lists the farm's workers and their total capacity.
+TEST_F(GatewayTest, Workers) {
+  const auto r = Get("/api/v1/workers");
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json j = r.Json();
+  EXPECT_EQ(j["capacity"], 2);
+  ASSERT_EQ(j["workers"].size(), 1u);
+  EXPECT_EQ(j["workers"][0]["worker_id"], "local-test");
+  EXPECT_EQ(j["workers"][0]["capacity"], 2);
+  EXPECT_EQ(j["workers"][0]["busy"], 0);
+  for (const char* key : {"host", "completed", "evaluations_per_s", "last_seen_s_ago"})
+    EXPECT_TRUE(j["workers"][0].contains(key)) << key;
+}
+
+// The health check opens the database and reports its schema version.
+TEST_F(GatewayTest, Healthz) {
+  const auto r = Get("/api/v1/healthz");
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(r.Json(), json({{"status", "ok"},
+                            {"database", "ok"},
+                            {"schema_version", store::Store::LatestSchemaVersion()}}));
+}
+
+// A database that cannot be opened makes the health check 503 with an error.
+TEST(GatewayHealth, UnopenableDatabaseIs503) {
+  TempDir dir;
+  TestFarm farm;
+  GatewayOptions o;
+  o.db_path = dir.File("no-such-dir/gateway.sqlite");
+  o.port = 0;
+  Gateway g(o, farm);
+  g.Start();
+  httplib::Client c("127.0.0.1", g.port());
+  auto r = c.Get("/api/v1/healthz");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 503);
+  const json j = json::parse(r->body);
+  EXPECT_TRUE(j["error"].is_string());
+  EXPECT_EQ(j["status"], "unavailable");
+}
+
+// Metrics count requests by method, route and code, and report experiment, evaluation and
+// worker gauges in the Prometheus text format.
+TEST_F(GatewayTest, MetricsCountRequests) {
+  const auto id = Insert(SmallExperiment(), "running");
+  Insert(SmallExperiment());
+  Db()->InsertEvaluation(Row(id, 0, 0, 0.5));
+  Get("/api/v1/healthz");
+  Get("/api/v1/healthz");
+  Get("/api/v1/experiments/" + std::to_string(id));
+  Get("/api/v1/experiments/424242");
+  Get("/api/v1/nowhere");
+  const auto r = Get("/api/v1/metrics");
+  ASSERT_EQ(r.status, 200);
+  EXPECT_EQ(r.content_type, "text/plain; version=0.0.4");
+  const std::string& m = r.body;
+  for (const char* line :
+       {"# TYPE evogait_http_requests_total counter\n",
+        "evogait_http_requests_total{method=\"GET\",route=\"/api/v1/healthz\",code=\"200\"} 2\n",
+        "evogait_http_requests_total{method=\"GET\",route=\"/api/v1/experiments/"
+        "{id}\",code=\"200\"} 1\n",
+        "evogait_http_requests_total{method=\"GET\",route=\"/api/v1/experiments/"
+        "{id}\",code=\"404\"} 1\n",
+        "evogait_http_requests_total{method=\"GET\",route=\"unmatched\",code=\"404\"} 1\n",
+        "# TYPE evogait_experiments gauge\n", "evogait_experiments{status=\"queued\"} 1\n",
+        "evogait_experiments{status=\"running\"} 1\n",
+        "evogait_experiments{status=\"completed\"} 0\n", "# TYPE evogait_evaluations_total gauge\n",
+        "evogait_evaluations_total 1\n", "# HELP evogait_workers ", "evogait_workers 1\n",
+        "evogait_worker_capacity 2\n"})
+    EXPECT_NE(m.find(line), std::string::npos) << "missing: " << line << "in\n" << m;
+}
+
+// The OpenAPI document parses, is version 3.0.3, describes every route with its methods, and
+// every $ref in it resolves.
+TEST_F(GatewayTest, OpenApiDescribesEveryRoute) {
+  const auto r = Get("/api/v1/openapi.json");
+  ASSERT_EQ(r.status, 200);
+  EXPECT_EQ(r.content_type, "application/json");
+  const json doc = json::parse(r.body);
+  EXPECT_EQ(doc["openapi"], "3.0.3");
+  EXPECT_EQ(doc["servers"][0]["url"], "/api/v1");
+  const std::vector<std::pair<std::string, std::string>> routes = {
+      {"/experiments", "get"},
+      {"/experiments", "post"},
+      {"/experiments/{id}", "get"},
+      {"/experiments/{id}/cancel", "post"},
+      {"/experiments/{id}/generations", "get"},
+      {"/experiments/{id}/evaluations", "get"},
+      {"/experiments/{id}/best", "get"},
+      {"/evaluations", "post"},
+      {"/workers", "get"},
+      {"/healthz", "get"},
+      {"/metrics", "get"},
+      {"/openapi.json", "get"}};
+  for (const auto& [path, method] : routes) {
+    ASSERT_TRUE(doc["paths"].contains(path)) << path;
+    ASSERT_TRUE(doc["paths"][path].contains(method)) << method << " " << path;
+    EXPECT_TRUE(doc["paths"][path][method].contains("responses")) << method << " " << path;
+  }
+  EXPECT_EQ(doc["paths"].size(), 11u);
+  std::function<void(const json&)> check_refs = [&](const json& j) {
+    if (j.is_object()) {
+      if (j.contains("$ref")) {
+        const std::string ref = j["$ref"];
+        ASSERT_EQ(ref.rfind("#/", 0), 0u) << ref;
+        EXPECT_TRUE(doc.contains(json::json_pointer(ref.substr(1)))) << "dangling " << ref;
+      }
+      for (const auto& item : j.items()) check_refs(item.value());
+    } else if (j.is_array()) {
+      for (const auto& item : j) check_refs(item);
+    }
+  };
+  check_refs(doc);
+}
+
+// Bad requests of every kind get a 4xx with a JSON error naming the problem, and the database
+// is unchanged afterwards.
+TEST_F(GatewayTest, BadInputsAreRejectedWithoutChanges) {
+  const auto id = Insert(SmallExperiment(), "running");
+  Db()->InsertEvaluation(Row(id, 0, 0, 0.5));
+  const std::string e = "/api/v1/experiments/" + std::to_string(id);
+  const std::string before = Snapshot(db_path_);
+  json wrong_type = SmallExperiment();
+  wrong_type["population_size"] = "20";
+  json unknown_field = SmallExperiment();
+  unknown_field["populaton_size"] = 20;
+  json zero = SmallExperiment();
+  zero["population_size"] = 0;
+  json huge = SmallExperiment();
+  huge["generations"] = 100000;
+  json bad_gene_config = SmallExperiment();
+  bad_gene_config["initial_genomes"] = json::array({WalkingGenome()});
+  bad_gene_config["initial_genomes"][0]["swing_amplitude"] = 150;
+  json bad_trial = SmallExperiment();
+  bad_trial["trial"]["duration_s"] = 61;
+  json bad_gene = WalkingGenome();
+  bad_gene["frequency_hz"] = 9;
+  json missing_gene = WalkingGenome();
+  missing_gene.erase("swing_amplitude");
+  const std::string oversized = "{\"name\": \"" + std::string(1100000, 'x') + "\"}";
+
+  struct Case {
+    std::string method, path, body, content_type;
+    int status;
+    std::string fragment;
+  };
+  const std::vector<Case> cases = {
+      {"POST", "/api/v1/experiments", "{\"name\": ", "application/json", 400, "request body"},
+      {"POST", "/api/v1/experiments", "", "application/json", 400, "request body"},
+      {"POST", "/api/v1/experiments", "[1, 2]", "application/json", 400, "expected a JSON object"},
+      {"POST", "/api/v1/experiments", wrong_type.dump(), "application/json", 400,
+       "population_size"},
+      {"POST", "/api/v1/experiments", unknown_field.dump(), "application/json", 400,
+       "populaton_size: unknown field"},
+      {"POST", "/api/v1/experiments", zero.dump(), "application/json", 400, "population_size"},
+      {"POST", "/api/v1/experiments", huge.dump(), "application/json", 400, "generations"},
+      {"POST", "/api/v1/experiments", bad_gene_config.dump(), "application/json", 400,
+       "swing_amplitude"},
+      {"POST", "/api/v1/experiments", bad_trial.dump(), "application/json", 400,
+       "trial.duration_s"},
+      {"POST", "/api/v1/experiments", SmallExperiment().dump(), "text/plain", 415, "Content-Type"},
+      {"POST", "/api/v1/experiments", SmallExperiment().dump(), "application/x-www-form-urlencoded",
+       415, "Content-Type"},
+      {"POST", "/api/v1/experiments", oversized, "application/json", 413, "larger than"},
+      {"POST", "/api/v1/experiments?dry_run=1", SmallExperiment().dump(), "application/json", 400,
+       "dry_run"},
+      {"POST", "/api/v1/evaluations", "{}", "application/json", 400, "genome: missing field"},
+      {"POST", "/api/v1/evaluations", json({{"genome", bad_gene}}).dump(), "application/json", 400,
+       "genome.frequency_hz"},
+      {"POST", "/api/v1/evaluations", json({{"genome", missing_gene}}).dump(), "application/json",
+       400, "genome.swing_amplitude"},
+      {"POST", "/api/v1/evaluations",
+       json({{"genome", WalkingGenome()}, {"trial", {{"duraton_s", 1}}}}).dump(),
+       "application/json", 400, "trial.duraton_s"},
+      {"POST", "/api/v1/evaluations",
+       json({{"genome", WalkingGenome()}, {"trial", {{"duration_s", 3600}}}}).dump(),
+       "application/json", 400, "trial.duration_s"},
+      {"POST", "/api/v1/evaluations", json({{"genome", WalkingGenome()}, {"record", "yes"}}).dump(),
+       "application/json", 400, "record"},
+      {"POST", "/api/v1/evaluations", json({{"genome", WalkingGenome()}, {"seed", 1}}).dump(),
+       "application/json", 400, "seed: unknown field"},
+      {"POST", "/api/v1/evaluations", "not json", "application/json", 400, "request body"},
+      {"GET", "/api/v1/experiments/abc", "", "", 400, "id"},
+      {"GET", "/api/v1/experiments/1.5", "", "", 400, "id"},
+      {"GET", "/api/v1/experiments/-1", "", "", 400, "id"},
+      {"GET", "/api/v1/experiments/999999", "", "", 404, "experiment 999999"},
+      {"GET", "/api/v1/experiments/999999/generations", "", "", 404, "experiment 999999"},
+      {"GET", "/api/v1/experiments/999999/evaluations", "", "", 404, "experiment 999999"},
+      {"GET", "/api/v1/experiments/999999/best", "", "", 404, "experiment 999999"},
+      {"POST", "/api/v1/experiments/999999/cancel", "", "", 404, "experiment 999999"},
+      {"POST", "/api/v1/experiments/x1/cancel", "", "", 400, "id"},
+      {"GET", "/api/v1/experiments/abc/evaluations", "", "", 400, "id"},
+      {"GET", "/api/v1/experiments?limit=0", "", "", 400, "limit: must be an integer in [1, 500]"},
+      {"GET", "/api/v1/experiments?limit=501", "", "", 400,
+       "limit: must be an integer in [1, 500]"},
+      {"GET", "/api/v1/experiments?limit=ten", "", "", 400, "limit"},
+      {"GET", "/api/v1/experiments?offset=-1", "", "", 400, "offset"},
+      {"GET", "/api/v1/experiments?status=sleeping", "", "", 400, "status"},
+      {"GET", "/api/v1/experiments?limit=1&limit=2", "", "", 400, "limit: given more than once"},
+      {"GET", "/api/v1/experiments?colour=red", "", "", 400, "colour: unknown query parameter"},
+      {"GET", e + "/evaluations?sort=colour", "", "", 400, "sort: unknown column \"colour\""},
+      {"GET", e + "/evaluations?order=up", "", "", 400, "order"},
+      {"GET", e + "/evaluations?fell=maybe", "", "", 400, "fell"},
+      {"GET", e + "/evaluations?generation=-1", "", "", 400, "generation"},
+      {"GET", e + "/evaluations?min_fitness=high", "", "", 400, "min_fitness"},
+      {"GET", e + "/evaluations?min_fitness=nan", "", "", 400, "min_fitness"},
+      {"GET", e + "/evaluations?limit=10001", "", "", 400,
+       "limit: must be an integer in [1, 10000]"},
+      {"GET", e + "/evaluations?format=xml", "", "", 400, "format"},
+      {"GET", "/api/v1/nowhere", "", "", 404, "no route"},
+      {"GET", "/", "", "", 404, "no route"},
+      {"GET", "/api/v1/experiments/", "", "", 404, "no route"},
+      {"DELETE", e, "", "", 405, "not allowed"},
+      {"PUT", "/api/v1/experiments", SmallExperiment().dump(), "application/json", 405,
+       "not allowed"},
+      {"GET", "/api/v1/evaluations", "", "", 405, "not allowed"},
+      {"GET", e + "/cancel", "", "", 405, "not allowed"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.method + " " + c.path + " " + c.body.substr(0, 80));
+    ExpectJsonError(Call(c.method, c.path, c.body, c.content_type), c.status, c.fragment);
+  }
+  EXPECT_EQ(Snapshot(db_path_), before);
+  EXPECT_TRUE(farm_.submitted.empty());
+  EXPECT_TRUE(farm_.cancelled.empty());
+}
+
+// 405 answers name the allowed methods in an Allow header.
+TEST_F(GatewayTest, WrongMethodListsAllowedMethods) {
+  const auto r = Call("DELETE", "/api/v1/experiments");
+  EXPECT_EQ(r.status, 405);
+  EXPECT_EQ(Header(r, "Allow"), "GET, POST");
+}
+
+// A body without a Content-Type is accepted as JSON; one with a JSON Content-Type and
+// parameters is too.
+TEST_F(GatewayTest, MissingOrParameterisedContentTypeIsJson) {
+  const std::string body = SmallExperiment("raw").dump();
+  const std::string raw = RawRequest(gateway_->port(),
+                                     "POST /api/v1/experiments HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+                                     "Connection: close\r\nContent-Length: " +
+                                         std::to_string(body.size()) + "\r\n\r\n" + body);
+  EXPECT_EQ(raw.rfind("HTTP/1.1 201", 0), 0u) << raw;
+  EXPECT_EQ(Call("POST", "/api/v1/experiments", body, "application/json; charset=utf-8").status,
+            201);
+  EXPECT_EQ(Db()->CountExperiments("queued"), 2);
+}
+
+// A POST without Content-Length has an empty body: a cancel works, a submission is a 400.
+TEST_F(GatewayTest, PostWithoutContentLength) {
+  const auto id = Insert(SmallExperiment());
+  const std::string cancel =
+      RawRequest(gateway_->port(), "POST /api/v1/experiments/" + std::to_string(id) +
+                                       "/cancel HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+  EXPECT_EQ(cancel.rfind("HTTP/1.1 200", 0), 0u) << cancel;
+  EXPECT_EQ(Db()->GetExperiment(id)->status, "cancelled");
+  const std::string submit =
+      RawRequest(gateway_->port(),
+                 "POST /api/v1/experiments HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+  EXPECT_EQ(submit.rfind("HTTP/1.1 400", 0), 0u) << submit;
+  EXPECT_NE(submit.find("request body"), std::string::npos) << submit;
+  EXPECT_EQ(Db()->CountExperiments(""), 1);
+}
+
+// A request httplib itself rejects (a malformed request line) still gets a JSON error.
+TEST_F(GatewayTest, MalformedHttpGetsAJsonError) {
+  const std::string raw = RawRequest(
+      gateway_->port(), "BREW /api/v1/healthz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+  EXPECT_EQ(raw.rfind("HTTP/1.1 400", 0), 0u) << raw;
+  EXPECT_NE(raw.find("Content-Type: application/json"), std::string::npos) << raw;
+  EXPECT_NE(raw.find("{\"error\":"), std::string::npos) << raw;
+}
+
+// With a token configured, every POST needs the right bearer token (401 otherwise, database
+// unchanged) while GETs stay open.
+TEST_F(GatewayTest, BearerTokenGuardsPosts) {
+  StartGateway("s3cret");
+  const auto id = Insert(SmallExperiment());
+  const std::string before = Snapshot(db_path_);
+  const std::string e = "/api/v1/experiments/" + std::to_string(id);
+  const json evaluation = {{"genome", WalkingGenome()}, {"trial", {{"duration_s", 1}}}};
+  for (const httplib::Headers& h :
+       std::vector<httplib::Headers>{{},
+                                     {{"Authorization", "Bearer wrong"}},
+                                     {{"Authorization", "Bearer s3cret-and-more"}},
+                                     {{"Authorization", "s3cret"}},
+                                     {{"Authorization", "Basic czNjcmV0"}},
+                                     {{"Authorization", "Bearer "}}}) {
+    ExpectJsonError(Post("/api/v1/experiments", SmallExperiment(), h), 401,
+                    "missing or invalid bearer token");
+    ExpectJsonError(Call("POST", e + "/cancel", "", "", h), 401, "missing or invalid bearer token");
+    ExpectJsonError(Post("/api/v1/evaluations", evaluation, h), 401,
+                    "missing or invalid bearer token");
+    // Even a malformed body is refused for the token first.
+    ExpectJsonError(Call("POST", "/api/v1/experiments", "{", "application/json", h), 401,
+                    "bearer token");
+  }
+  EXPECT_EQ(Header(Post("/api/v1/experiments", SmallExperiment()), "WWW-Authenticate"), "Bearer");
+  EXPECT_EQ(Snapshot(db_path_), before);
+  EXPECT_TRUE(farm_.submitted.empty());
+  EXPECT_EQ(Get("/api/v1/experiments").status, 200);
+  EXPECT_EQ(Get(e).status, 200);
+  EXPECT_EQ(Get("/api/v1/healthz").status, 200);
+
+  const httplib::Headers ok = {{"Authorization", "Bearer s3cret"}};
+  EXPECT_EQ(Post("/api/v1/experiments", SmallExperiment(), ok).status, 201);
+  EXPECT_EQ(Call("POST", e + "/cancel", "", "", ok).status, 200);
+  EXPECT_EQ(Post("/api/v1/evaluations", evaluation, ok).status, 200);
+}
+
+// A port already in use makes Start throw kInternal; port 0 binds an ephemeral port.
+TEST_F(GatewayTest, BusyPortFailsToStart) {
+  EXPECT_GT(gateway_->port(), 0);
+  GatewayOptions o;
+  o.db_path = db_path_;
+  o.port = gateway_->port();
+  Gateway second(o, farm_);
+  try {
+    second.Start();
+    FAIL() << "expected Start to throw";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInternal);
+  }
+  EXPECT_EQ(Get("/api/v1/healthz").status, 200);  // the first one still serves
+}
+
+// Stop ends serving and is idempotent; Start may not be called twice.
+TEST_F(GatewayTest, StopEndsServing) {
+  EXPECT_THROW(gateway_->Start(), Error);
+  const int port = gateway_->port();
+  gateway_->Stop();
+  gateway_->Stop();
+  httplib::Client c("127.0.0.1", port);
+  c.set_connection_timeout(2);
+  EXPECT_FALSE(c.Get("/api/v1/healthz"));
+}
+
+}  // namespace evogait::gateway
