@@ -253,53 +253,12 @@ json JsonBody(const httplib::Request& req) {
 
 // ---- Time stamps and progress -------------------------------------------------------------
 
-// Seconds since the Unix epoch of "YYYY-MM-DDTHH:MM:SS.sssZ" (the database's format).
-std::optional<double> ParseTimestamp(const std::string& s) {
-  int y = 0, mo = 0, d = 0, h = 0, mi = 0;
-  double sec = 0;
-  char z = 0;
-  if (std::sscanf(s.c_str(), "%4d-%2d-%2dT%2d:%2d:%lf%c", &y, &mo, &d, &h, &mi, &sec, &z) != 7 ||
-      z != 'Z')
-    return std::nullopt;
-  const std::chrono::year_month_day ymd{std::chrono::year(y),
-                                        std::chrono::month(static_cast<unsigned>(mo)),
-                                        std::chrono::day(static_cast<unsigned>(d))};
-  if (!ymd.ok()) return std::nullopt;
-  const auto days = std::chrono::sys_days(ymd).time_since_epoch().count();
-  return static_cast<double>(days) * 86400.0 + h * 3600.0 + mi * 60.0 + sec;
-}
 
 // Evaluations per second over the newest minute of stored evaluations: the evaluations created
 // within kRateWindowS of the newest one, (count - 1) intervals over the time they span.
 // 0 when fewer than two evaluations are in that window.
 double RecentRate(const store::Store& s, std::int64_t id) {
-  constexpr int kPage = 1000;
-  constexpr int kMaxScanned = 200000;
-  store::EvaluationQuery q;
-  q.order_by = "id";
-  q.descending = true;
-  q.limit = kPage;
-  std::optional<double> newest, oldest;
-  long long count = 0;
-  for (q.offset = 0; q.offset < kMaxScanned; q.offset += kPage) {
-    const auto rows = s.Evaluations(id, q);
-    bool outside = false;
-    for (const auto& r : rows) {
-      const auto t = ParseTimestamp(r.created_at);
-      if (!t) continue;
-      if (!newest) newest = *t;
-      if (*t < *newest - kRateWindowS) {
-        outside = true;
-        break;
-      }
-      newest = std::max(*newest, *t);
-      oldest = oldest ? std::min(*oldest, *t) : *t;
-      ++count;
-    }
-    if (outside || static_cast<int>(rows.size()) < kPage) break;
-  }
-  if (count < 2 || !newest || !oldest || *newest <= *oldest) return 0.0;
-  return static_cast<double>(count - 1) / (*newest - *oldest);
+  return s.RecentEvaluationRate(id, kRateWindowS, 10000);
 }
 
 json NullIfEmpty(const std::string& s) {

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <thread>
@@ -34,6 +35,7 @@ class ServiceProcess {
 
   void Start(const std::string& binary, const std::vector<std::string>& args, const std::string& log_path) {
     const std::string domain = std::to_string(TestDomain());
+    std::fflush(nullptr);  // else the child would write our buffered output again
     pid_ = fork();
     if (pid_ == 0) {
       setenv("FASTRTPS_DEFAULT_PROFILES_FILE", (std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/config/dds/loopback.xml").c_str(), 1);

@@ -292,17 +292,33 @@ bool Store::InsertEvaluation(const EvaluationRow& r) {
   return sqlite3_changes(impl_->db) > 0;
 }
 
-std::vector<EvaluationRow> Store::Evaluations(std::int64_t experiment_id, const EvaluationQuery& q) const {
-  const std::string sql = "SELECT " + std::string(kEvaluationColumns) +
-                          " FROM evaluations WHERE experiment_id = ?1 AND (?2 IS NULL OR generation = ?2)"
-                          " AND (?3 IS NULL OR fell = ?3) AND (?4 IS NULL OR fitness >= ?4) ORDER BY " +
-                          OrderColumn(q.order_by) + (q.descending ? " DESC" : " ASC") +
-                          ", id ASC LIMIT ?5 OFFSET ?6";
-  Stmt s(impl_->db, sql);
+namespace {
+
+// WHERE clause with only the filters the query sets, so SQLite can use the indexes
+// (an "?n IS NULL OR column = ?n" pattern would defeat them).
+std::string Where(const EvaluationQuery& q) {
+  std::string w = " WHERE experiment_id = ?1";
+  if (q.generation) w += " AND generation = ?2";
+  if (q.fell) w += " AND fell = ?3";
+  if (q.min_fitness) w += " AND fitness >= ?4";
+  return w;
+}
+
+void BindFilters(Stmt& s, std::int64_t experiment_id, const EvaluationQuery& q) {
   s.Bind(1, experiment_id);
   if (q.generation) s.Bind(2, *q.generation);
   if (q.fell) s.Bind(3, *q.fell ? 1 : 0);
   if (q.min_fitness) s.Bind(4, *q.min_fitness);
+}
+
+}  // namespace
+
+std::vector<EvaluationRow> Store::Evaluations(std::int64_t experiment_id, const EvaluationQuery& q) const {
+  const std::string order = OrderColumn(q.order_by);
+  Stmt s(impl_->db, "SELECT " + std::string(kEvaluationColumns) + " FROM evaluations" + Where(q) + " ORDER BY " +
+                        order + (q.descending ? " DESC" : " ASC") + (order == "id" ? "" : ", id ASC") +
+                        " LIMIT ?5 OFFSET ?6");
+  BindFilters(s, experiment_id, q);
   s.Bind(5, q.limit).Bind(6, q.offset);
   std::vector<EvaluationRow> out;
   while (s.Step()) out.push_back(ReadEvaluation(s));
@@ -310,15 +326,21 @@ std::vector<EvaluationRow> Store::Evaluations(std::int64_t experiment_id, const 
 }
 
 std::int64_t Store::CountEvaluations(std::int64_t experiment_id, const EvaluationQuery& q) const {
-  Stmt s(impl_->db,
-         "SELECT COUNT(*) FROM evaluations WHERE experiment_id = ?1 AND (?2 IS NULL OR generation = ?2)"
-         " AND (?3 IS NULL OR fell = ?3) AND (?4 IS NULL OR fitness >= ?4)");
-  s.Bind(1, experiment_id);
-  if (q.generation) s.Bind(2, *q.generation);
-  if (q.fell) s.Bind(3, *q.fell ? 1 : 0);
-  if (q.min_fitness) s.Bind(4, *q.min_fitness);
+  Stmt s(impl_->db, "SELECT COUNT(*) FROM evaluations" + Where(q));
+  BindFilters(s, experiment_id, q);
   s.Step();
   return s.Int(0);
+}
+
+double Store::RecentEvaluationRate(std::int64_t experiment_id, double window_s, int max_rows) const {
+  Stmt s(impl_->db,
+         "WITH recent AS (SELECT julianday(created_at) * 86400.0 AS t FROM evaluations "
+         "WHERE experiment_id = ?1 ORDER BY id DESC LIMIT ?2) "
+         "SELECT COUNT(*), MIN(t), MAX(t) FROM recent WHERE t >= (SELECT MAX(t) FROM recent) - ?3");
+  s.Bind(1, experiment_id).Bind(2, max_rows).Bind(3, window_s);
+  if (!s.Step() || s.Int(0) < 2) return 0.0;
+  const double span = s.Real(2) - s.Real(1);
+  return span > 0 ? static_cast<double>(s.Int(0) - 1) / span : 0.0;
 }
 
 std::vector<EvaluationRow> Store::GenerationEvaluations(std::int64_t experiment_id, int generation) const {

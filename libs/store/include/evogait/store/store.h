@@ -99,6 +99,9 @@ class Store {
   std::vector<EvaluationRow> Evaluations(std::int64_t experiment_id, const EvaluationQuery& q) const;
   std::vector<EvaluationRow> GenerationEvaluations(std::int64_t experiment_id, int generation) const;
   std::int64_t CountEvaluations(std::int64_t experiment_id, const EvaluationQuery& q) const;
+  // Evaluations per second among the newest `max_rows` evaluations that were stored within
+  // `window_s` of the newest one: (count - 1) / time spanned; 0 with fewer than two.
+  double RecentEvaluationRate(std::int64_t experiment_id, double window_s, int max_rows) const;
   std::optional<EvaluationRow> Best(std::int64_t experiment_id) const;
   std::optional<EvaluationRow> GetEvaluation(std::int64_t evaluation_id) const;
 

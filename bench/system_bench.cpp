@@ -1,0 +1,170 @@
+// Whole-system figures with real processes on loopback DDS:
+//  1. evaluations/s of the same experiment (same seed, so the same genomes) run by the
+//     in-process runner on N threads and by the evolution service with N simulator processes
+//     of one thread each, N = 1 and 2; the ratio is the distributed system's efficiency;
+//  2. dispatch overhead per evaluation: the same comparison with 10 ms trials;
+//  3. gateway latency (p50/p99) of GET endpoints on a database of 100k evaluations.
+//   system_bench [--evaluations 200] [--gateway-rows 100000] [--requests 500]
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <sqlite3.h>
+
+#include "../tests/services/service_process.h"
+#include "evogait/experiment/runner.h"
+// After Eigen: httplib pulls in <resolv.h>, whose _res macro breaks Eigen headers.
+#include <httplib.h>
+
+using namespace evogait;
+namespace fs = std::filesystem;
+
+namespace {
+
+double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+experiment::ExperimentConfig Config(int evaluations, double duration_s) {
+  experiment::ExperimentConfig c;
+  c.name = "system-bench";
+  c.algorithm = "random";  // no elites: every genome is simulated
+  c.population_size = 20;
+  c.generations = evaluations / 20;
+  c.seed = 99;
+  c.initial = "stance";
+  c.trial.duration_s = duration_s;
+  return c;
+}
+
+std::int64_t Submit(const std::string& db, const experiment::ExperimentConfig& c) {
+  auto s = store::Store::Open(db);
+  return s->CreateExperiment(c.name, c.algorithm, experiment::ToJson(c).dump(), 99, experiment::PlannedEvaluations(c));
+}
+
+double LocalRate(const fs::path& dir, const experiment::ExperimentConfig& c, int threads) {
+  const std::string db = (dir / ("local-" + std::to_string(threads) + "-" + std::to_string(c.trial.duration_s) + ".sqlite")).string();
+  const auto id = Submit(db, c);
+  auto s = store::Store::Open(db);
+  experiment::LocalEvaluator ev(sim::SimModel::LoadFile(sim::SimModel::DefaultUrdfPath()), threads, "local");
+  const double t0 = Now();
+  experiment::RunExperiment(*s, id, ev);
+  return static_cast<double>(c.EvaluationsTotal()) / (Now() - t0);
+}
+
+double DistributedRate(const fs::path& dir, const experiment::ExperimentConfig& c, int workers) {
+  const std::string db = (dir / ("dist-" + std::to_string(workers) + "-" + std::to_string(c.trial.duration_s) + ".sqlite")).string();
+  store::Store::Open(db);
+  std::vector<std::unique_ptr<ServiceProcess>> sims;
+  for (int i = 0; i < workers; ++i)
+    sims.push_back(std::make_unique<ServiceProcess>("evogait-simulator", std::vector<std::string>{"--threads", "1", "--id", "bench-" + std::to_string(i)},
+                                                    (dir / "sim.log").string()));
+  ServiceProcess evolution("evogait-evolution", {"--db", db, "--poll", "0.05"}, (dir / "evolution.log").string());
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // discovery
+  const auto id = Submit(db, c);
+  double t0 = 0;
+  WaitFor([&] {
+    auto s = store::Store::Open(db);
+    const auto row = s->GetExperiment(id);
+    if (t0 == 0 && row->status == "running") t0 = Now();
+    return row->status == "completed";
+  }, 3600);
+  auto s = store::Store::Open(db);
+  // Rate from the first to the last stored evaluation (excludes the start-up poll).
+  store::EvaluationQuery q;
+  q.limit = 1000000;
+  const auto rows = s->Evaluations(id, q);
+  auto ts = [](const std::string& t) {
+    std::tm tm{};
+    double frac = 0;
+    sscanf(t.c_str(), "%d-%d-%dT%d:%d:%lfZ", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour, &tm.tm_min, &frac);
+    return tm.tm_hour * 3600.0 + tm.tm_min * 60.0 + frac;
+  };
+  const double span = ts(rows.back().created_at) - ts(rows.front().created_at);
+  double wall = 0;
+  for (const auto& r : rows) wall += r.wall_time_s;
+  (void)t0;
+  return static_cast<double>(rows.size() - 1) / span;
+}
+
+void Percentiles(const std::string& name, std::vector<double> ms) {
+  std::sort(ms.begin(), ms.end());
+  auto p = [&](double q) { return ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))]; };
+  std::printf("| %s | %.2f | %.2f | %.2f |\n", name.c_str(), p(0.5), p(0.99), ms.back());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"system benchmark"};
+  int evaluations = 200, gateway_rows = 100000, requests = 500;
+  app.add_option("--evaluations", evaluations);
+  app.add_option("--gateway-rows", gateway_rows);
+  app.add_option("--requests", requests);
+  bool skip_throughput = false;
+  app.add_flag("--skip-throughput", skip_throughput, "only the gateway latency part");
+  CLI11_PARSE(app, argc, argv);
+  const fs::path dir = fs::temp_directory_path() / ("evogait-system-bench-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+
+  std::printf("| setup | 10 s trials: eval/s | efficiency vs in-process | 10 ms trials: eval/s |\n|---|---|---|---|\n");
+  for (int n : {1, 2}) {
+    if (skip_throughput) break;
+    const double local = LocalRate(dir, Config(evaluations, 10.0), n);
+    const double dist = DistributedRate(dir, Config(evaluations, 10.0), n);
+    const double local_short = LocalRate(dir, Config(evaluations * 5, 0.01), n);
+    const double dist_short = DistributedRate(dir, Config(evaluations * 5, 0.01), n);
+    std::printf("| in-process, %d thread(s) | %.2f | 100 %% | %.1f |\n", n, local, local_short);
+    std::printf("| evolution service + %d simulator process(es) | %.2f | %.1f %% | %.1f |\n", n, dist, 100.0 * dist / local, dist_short);
+    std::printf("| dispatch overhead per evaluation, %d worker(s) | | | %.2f ms |\n", n, 1000.0 * (1.0 / dist_short - 1.0 / local_short));
+    std::fflush(stdout);
+  }
+
+  // Gateway latency on a large database.
+  const std::string db = (dir / "gateway.sqlite").string();
+  {
+    auto s = store::Store::Open(db);
+    auto c = Config(20, 10.0);
+    c.population_size = 100;
+    c.generations = gateway_rows / 100;
+    const auto id = s->CreateExperiment("big", "ga", experiment::ToJson(c).dump(), 1, gateway_rows);
+    sqlite3* h = nullptr;
+    sqlite3_open(db.c_str(), &h);
+    sqlite3_exec(h, "BEGIN", nullptr, nullptr, nullptr);
+    for (int i = 0; i < gateway_rows; ++i) {
+      const std::string sql = "INSERT INTO evaluations (experiment_id, generation, individual, frequency_hz, hip_pitch_amplitude_deg, hip_pitch_offset_deg, knee_pitch_amplitude_deg, knee_pitch_phase_rad, knee_pitch_offset_deg, ankle_pitch_amplitude_deg, ankle_pitch_phase_rad, ankle_pitch_offset_deg, swing_amplitude, distance_m, speed_mps, lateral_deviation_m, accumulated_deviation_m, fell, fall_time_s, gait_time_s, max_tilt_deg, min_torso_height_m, fitness, sim_time_s, wall_time_s, worker) VALUES (" +
+                              std::to_string(id) + "," + std::to_string(i / 100) + "," + std::to_string(i % 100) +
+                              ",1,10,-20,10,0,40,5,0,-20,30," + std::to_string((i * 7919) % 1000 / 1000.0) + ",0.1,0.01,0.01," + std::to_string(i % 3 == 0) +
+                              ",-1,10,5,0.3," + std::to_string((i * 104729) % 10007 / 10007.0) + ",11,0.3,'bench')";
+      sqlite3_exec(h, sql.c_str(), nullptr, nullptr, nullptr);
+    }
+    for (int g = 0; g < gateway_rows / 100; ++g)
+      sqlite3_exec(h, ("INSERT INTO generations VALUES (" + std::to_string(id) + "," + std::to_string(g) + ",0.9,0.5,0.1,0.2,100,'2026-01-01')").c_str(), nullptr, nullptr, nullptr);
+    sqlite3_exec(h, "COMMIT", nullptr, nullptr, nullptr);
+    sqlite3_close(h);
+  }
+  ServiceProcess gateway("evogait-gateway", {"--db", db, "--port", "18777", "--local-threads", "1"}, (dir / "gateway.log").string());
+  httplib::Client cli("127.0.0.1", 18777);
+  if (!WaitFor([&] { return static_cast<bool>(cli.Get("/api/v1/healthz")); }, 30)) {
+    std::fprintf(stderr, "the gateway did not start; see %s\n", (dir / "gateway.log").string().c_str());
+    return 1;
+  }
+  std::printf("\n| GET endpoint (%d evaluations) | p50 ms | p99 ms | max ms |\n|---|---|---|---|\n", gateway_rows);
+  for (const std::string path : {"/api/v1/experiments/1", "/api/v1/experiments", "/api/v1/experiments/1/best",
+                                 "/api/v1/experiments/1/evaluations?sort=fitness&order=desc&limit=100",
+                                 "/api/v1/experiments/1/evaluations?generation=500&limit=100",
+                                 "/api/v1/experiments/1/generations", "/api/v1/workers", "/api/v1/healthz"}) {
+    std::vector<double> ms;
+    for (int i = 0; i < requests; ++i) {
+      const double t0 = Now();
+      auto r = cli.Get(path);
+      ms.push_back(1000.0 * (Now() - t0));
+      if (!r || r->status != 200) {
+        std::fprintf(stderr, "%s: %d\n", path.c_str(), r ? r->status : -1);
+        break;
+      }
+    }
+    Percentiles(path, ms);
+  }
+  if (!std::getenv("EVOGAIT_BENCH_KEEP")) fs::remove_all(dir);
+  return 0;
+}
