@@ -1,18 +1,20 @@
 # evogait container images. Build context: the repository root.
 #
-#   DOCKER_BUILDKIT=0 docker build --pull=never -f docker/Dockerfile --target gateway   -t evogait/gateway .
-#   DOCKER_BUILDKIT=0 docker build --pull=never -f docker/Dockerfile --target evolution -t evogait/evolution .
-#   DOCKER_BUILDKIT=0 docker build --pull=never -f docker/Dockerfile --target simulator -t evogait/simulator .
-#   DOCKER_BUILDKIT=0 docker build --pull=never -f docker/Dockerfile --target discovery-server -t evogait/discovery-server .
+#   DOCKER_BUILDKIT=0 docker build --pull=false -f docker/Dockerfile --target gateway   -t evogait/gateway .
+#   DOCKER_BUILDKIT=0 docker build --pull=false -f docker/Dockerfile --target evolution -t evogait/evolution .
+#   DOCKER_BUILDKIT=0 docker build --pull=false -f docker/Dockerfile --target simulator -t evogait/simulator .
+#   DOCKER_BUILDKIT=0 docker build --pull=false -f docker/Dockerfile --target discovery-server -t evogait/discovery-server .
 #
 # Stages:
 #   builder           every build dependency, compiles the three services (Release, no tests)
 #   runtime           debian:bookworm-slim + Fast DDS runtime, the entrypoint, the DDS profiles,
 #                     the unprivileged user "evogait" (uid 10001) and /data
-#   gateway           + cpp-httplib, Bullet, urdfdom; evogait-gateway; HEALTHCHECK GET /api/v1/healthz
+#   gateway           evogait-gateway; HEALTHCHECK GET /api/v1/healthz
 #   evolution         evogait-evolution
-#   simulator         + Bullet, urdfdom; evogait-simulator and the robot model
+#   simulator         evogait-simulator and the robot model
 #   discovery-server  fast-discovery-server (Fast DDS discovery server)
+# Each service stage installs just the Debian packages that provide its binary's shared libraries:
+# the builder finds them with ldd and dpkg -S (listed in /usr/share/evogait/*.packages).
 #
 # Only the source directories the build reads are copied into the builder, so editing docs,
 # tests, scripts or docker/ does not invalidate the compile layer.
@@ -46,18 +48,28 @@ ARG BUILD_JOBS=
 RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DEVOGAIT_BUILD_TESTS=OFF -DEVOGAIT_BUILD_BENCH=OFF \
  && cmake --build build -j"${BUILD_JOBS:-$(nproc)}" \
       --target evogait-gateway evogait-evolution evogait-simulator \
- && strip build/bin/evogait-gateway build/bin/evogait-evolution build/bin/evogait-simulator \
- && for b in gateway evolution simulator; do \
-      printf 'evogait-%s needs: ' "$b"; \
-      ldd "build/bin/evogait-$b" | awk '$3 ~ /^\// {print $3}' | xargs readlink -f \
-        | sed 's|^/usr/lib/|/lib/|' | xargs dpkg -S 2>/dev/null | cut -d: -f1 | sort -u | tr '\n' ' '; \
-      echo; \
+ && strip build/bin/evogait-gateway build/bin/evogait-evolution build/bin/evogait-simulator
+# /out: the binaries and, for each, the Debian packages that provide its shared libraries
+# (found with ldd and dpkg -S). The runtime stages install exactly those packages.
+RUN mkdir /out \
+ && for b in build/bin/evogait-gateway build/bin/evogait-evolution build/bin/evogait-simulator \
+             /usr/bin/fast-discovery-server; do \
+      n=$(basename "$b"); \
+      cp "$b" /out/; \
+      for f in $(ldd "$b" | awk '$3 ~ /^\// {print $3}'); do \
+        f=$(readlink -f "$f"); \
+        dpkg -S "$f" 2>/dev/null || dpkg -S "${f#/usr}" 2>/dev/null || dpkg -S "/usr$f" 2>/dev/null \
+          || echo "?$f: "; \
+      done | sed -e 's|: .*||' -e 's|, |\n|g' | sed -e 's|:.*||' | sort -u >"/out/$n.packages"; \
+      if grep '^?' "/out/$n.packages"; then echo "$n: no package provides the files above" >&2; exit 1; fi; \
+      echo "$n needs: $(tr '\n' ' ' <"/out/$n.packages")"; \
     done
 
 # ---------------------------------------------------------------------------------------------
 FROM ${DEBIAN_IMAGE} AS runtime
 ARG DEBIAN_FRONTEND=noninteractive
-# libfastrtps2.9 brings libfastcdr1, libsqlite3-0, libssl3, libtinyxml2-9, libfoonathan-memory.
+# Fast DDS and SQLite, which every service needs, in one layer the images share. libfastrtps2.9
+# brings libfastcdr1, libsqlite3-0, libssl3, libtinyxml2-9 and libfoonathan-memory.
 RUN apt-get update \
  && apt-get install -y --no-install-recommends libfastrtps2.9 libfastcdr1 libsqlite3-0 \
  && rm -rf /var/lib/apt/lists/* \
@@ -73,13 +85,15 @@ RUN chmod 0755 /usr/local/bin/evogait-entrypoint /usr/local/bin/evogait-healthch
 ENTRYPOINT ["evogait-entrypoint"]
 
 # ---------------------------------------------------------------------------------------------
+# Each service stage installs the packages its binary needs (the list made in the builder), then
+# checks that every shared library resolves.
 FROM runtime AS gateway
 ARG DEBIAN_FRONTEND=noninteractive
-# Bullet and urdfdom: the gateway can also run one-off trials in-process (--local-threads).
+COPY --from=builder /out/evogait-gateway.packages /usr/share/evogait/
 RUN apt-get update \
- && apt-get install -y --no-install-recommends libcpp-httplib0.11 libbullet3.24 liburdfdom-model3.0 \
+ && xargs -a /usr/share/evogait/evogait-gateway.packages apt-get install -y --no-install-recommends \
  && rm -rf /var/lib/apt/lists/*
-COPY --from=builder /src/build/bin/evogait-gateway /usr/local/bin/
+COPY --from=builder /out/evogait-gateway /usr/local/bin/
 RUN if ldd /usr/local/bin/evogait-gateway | grep 'not found'; then exit 1; fi
 ENV FASTRTPS_DEFAULT_PROFILES_FILE=/etc/evogait/dds/lan.xml \
     EVOGAIT_DDS_DOMAIN=0 \
@@ -94,7 +108,12 @@ CMD ["evogait-gateway"]
 
 # ---------------------------------------------------------------------------------------------
 FROM runtime AS evolution
-COPY --from=builder /src/build/bin/evogait-evolution /usr/local/bin/
+ARG DEBIAN_FRONTEND=noninteractive
+COPY --from=builder /out/evogait-evolution.packages /usr/share/evogait/
+RUN apt-get update \
+ && xargs -a /usr/share/evogait/evogait-evolution.packages apt-get install -y --no-install-recommends \
+ && rm -rf /var/lib/apt/lists/*
+COPY --from=builder /out/evogait-evolution /usr/local/bin/
 RUN if ldd /usr/local/bin/evogait-evolution | grep 'not found'; then exit 1; fi
 ENV FASTRTPS_DEFAULT_PROFILES_FILE=/etc/evogait/dds/lan.xml \
     EVOGAIT_DDS_DOMAIN=0 \
@@ -107,12 +126,13 @@ CMD ["evogait-evolution"]
 # ---------------------------------------------------------------------------------------------
 FROM runtime AS simulator
 ARG DEBIAN_FRONTEND=noninteractive
+COPY --from=builder /out/evogait-simulator.packages /usr/share/evogait/
 RUN apt-get update \
- && apt-get install -y --no-install-recommends libbullet3.24 liburdfdom-model3.0 \
+ && xargs -a /usr/share/evogait/evogait-simulator.packages apt-get install -y --no-install-recommends \
  && rm -rf /var/lib/apt/lists/*
-COPY --from=builder /src/build/bin/evogait-simulator /usr/local/bin/
-RUN if ldd /usr/local/bin/evogait-simulator | grep 'not found'; then exit 1; fi
 COPY models/ /usr/share/evogait/models/
+COPY --from=builder /out/evogait-simulator /usr/local/bin/
+RUN if ldd /usr/local/bin/evogait-simulator | grep 'not found'; then exit 1; fi
 ENV FASTRTPS_DEFAULT_PROFILES_FILE=/etc/evogait/dds/lan.xml \
     EVOGAIT_DDS_DOMAIN=0 \
     EVOGAIT_MODEL=/usr/share/evogait/models/nao/nao_h25_v5.urdf
@@ -124,7 +144,12 @@ CMD ["evogait-simulator"]
 # ---------------------------------------------------------------------------------------------
 # The server takes its own options (-i, -l, -p), not the participant profile of the services.
 FROM runtime AS discovery-server
-COPY --from=builder /usr/bin/fast-discovery-server /usr/local/bin/
+ARG DEBIAN_FRONTEND=noninteractive
+COPY --from=builder /out/fast-discovery-server.packages /usr/share/evogait/
+RUN apt-get update \
+ && xargs -a /usr/share/evogait/fast-discovery-server.packages apt-get install -y --no-install-recommends \
+ && rm -rf /var/lib/apt/lists/*
+COPY --from=builder /out/fast-discovery-server /usr/local/bin/
 RUN if ldd /usr/local/bin/fast-discovery-server | grep 'not found'; then exit 1; fi
 USER evogait
 WORKDIR /tmp

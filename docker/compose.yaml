@@ -15,6 +15,7 @@
 #                              files in docker/dds/ appear in /etc/evogait/dds/local/)
 #   EVOGAIT_DDS_DOMAIN         DDS domain id [0]
 #   EVOGAIT_DISCOVERY_SERVER   host[:port] of a discovery server, with discovery-server.xml [none]
+#   EVOGAIT_DISCOVERY_PORT     UDP port of the discovery-server service [11811]
 #   EVOGAIT_POLL               seconds between the evolution service's database scans [1]
 #   EVOGAIT_DATA_VOLUME        name of the data volume [evogait-data]
 #   EVOGAIT_IMAGE_PREFIX, EVOGAIT_TAG   image names: <prefix>/<service>:<tag> [evogait, latest]
@@ -76,7 +77,8 @@ services:
 
   # Optional, for networks without multicast: start with --profile discovery and set
   # EVOGAIT_DDS_PROFILE=/etc/evogait/dds/discovery-server.xml
-  # EVOGAIT_DISCOVERY_SERVER=discovery-server:11811 (the entrypoints resolve the name).
+  # EVOGAIT_DISCOVERY_SERVER=discovery-server:11811 (the entrypoints resolve the name; the
+  # port must match EVOGAIT_DISCOVERY_PORT).
   discovery-server:
     image: ${EVOGAIT_IMAGE_PREFIX:-evogait}/discovery-server:${EVOGAIT_TAG:-latest}
     build:
@@ -85,7 +87,7 @@ services:
       target: discovery-server
     profiles: ["discovery"]
     restart: unless-stopped
-    command: ["fast-discovery-server", "-i", "0", "-l", "0.0.0.0", "-p", "11811"]
+    command: ["fast-discovery-server", "-i", "0", "-l", "0.0.0.0", "-p", "${EVOGAIT_DISCOVERY_PORT:-11811}"]
 
 volumes:
   data:

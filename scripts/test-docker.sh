@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# shellcheck disable=SC2317  # cleanup functions run from the EXIT trap
 # Container test: builds the images (docker/Dockerfile), starts the compose stack
 # (docker/compose.yaml; plus docker/compose.host.yaml where the engine cannot create bridge
 # networks), submits a small experiment through the published gateway port, waits for it to
@@ -18,6 +19,8 @@
 #   EVOGAIT_DOCKER_NETWORK     auto, bridge or host [auto: bridge if the engine can create one]
 #   EVOGAIT_DOCKER_SIMULATORS  simulator containers to start [2]
 #   EVOGAIT_DOCKER_TIMEOUT     seconds the experiment may take [600]
+#   EVOGAIT_DOCKER_DISCOVERY   1: DDS through the discovery-server service (compose profile
+#                              "discovery", discovery-server.xml) instead of multicast/loopback [0]
 #   EVOGAIT_DEBIAN_MIRROR      archive for debootstrap [http://deb.debian.org/debian]
 #   EVOGAIT_TAG                tag of the images built and run [latest]
 set -euo pipefail
@@ -27,9 +30,10 @@ cache="${EVOGAIT_DOCKER_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/evogait-docker}"
 network="${EVOGAIT_DOCKER_NETWORK:-auto}"
 simulators="${EVOGAIT_DOCKER_SIMULATORS:-2}"
 timeout_s="${EVOGAIT_DOCKER_TIMEOUT:-600}"
+discovery="${EVOGAIT_DOCKER_DISCOVERY:-0}"
 mirror="${EVOGAIT_DEBIAN_MIRROR:-http://deb.debian.org/debian}"
 tag="${EVOGAIT_TAG:-latest}"
-targets=(gateway evolution simulator discovery-server)
+targets=(builder gateway evolution simulator discovery-server)
 project="evogait-test-$$"
 volume="$project-data"
 
@@ -257,7 +261,7 @@ for t in "${targets[@]}"; do
   start=$SECONDS
   blog="$ctx/.build-$t.log"
   # Host network for the build's RUN steps (apt-get): the engine may have no bridge.
-  if ! DOCKER_BUILDKIT=0 docker build --pull=never --network host -f "$ctx/docker/Dockerfile" \
+  if ! DOCKER_BUILDKIT=0 docker build --pull=false --network host -f "$ctx/docker/Dockerfile" \
     --target "$t" -t "evogait/$t:$tag" "$ctx" >"$blog" 2>&1; then
     tail -n 40 "$blog" | sed 's/^/    /'
     fail "docker build --target $t failed (log above)"
@@ -265,8 +269,9 @@ for t in "${targets[@]}"; do
   grep -h '^evogait-[a-z]* needs:' "$blog" | sed 's/^/    /' || true
   log "built evogait/$t:$tag in $((SECONDS - start)) s ($(docker image inspect -f '{{.Size}}' "evogait/$t:$tag" | awk '{printf "%.0f MB", $1 / 1e6}'))"
 done
-# Only on an engine this test started: drop the images the rebuild replaced.
-[ -n "$dockerd_pid" ] && docker image prune -f >/dev/null 2>&1 || true
+# Only on an engine this test started: drop the images a rebuild replaced (the builder stage is
+# tagged evogait/builder, so its layers stay cached).
+if [ -n "$dockerd_pid" ]; then docker image prune -f >/dev/null 2>&1 || true; fi
 
 # ---------------------------------------------------------------------------- network
 if [ "$network" = auto ]; then
@@ -282,11 +287,8 @@ if [ "$network" = auto ]; then
 fi
 compose_files=(-f "$root/docker/compose.yaml")
 case "$network" in
-  bridge) log "network: a compose bridge network, DDS profile lan.xml (UDP, multicast discovery)" ;;
-  host)
-    compose_files+=(-f "$root/docker/compose.host.yaml")
-    log "network: HOST networking (docker/compose.host.yaml): this engine cannot run containers on a bridge network; DDS profile loopback.xml"
-    ;;
+  bridge) ;;
+  host) compose_files+=(-f "$root/docker/compose.host.yaml") ;;
   *) fail "EVOGAIT_DOCKER_NETWORK=$network: use auto, bridge or host" ;;
 esac
 
@@ -297,7 +299,27 @@ token="test-$RANDOM$RANDOM"
 export EVOGAIT_TAG="$tag" EVOGAIT_IMAGE_PREFIX=evogait EVOGAIT_GATEWAY_ADDRESS=127.0.0.1 \
   EVOGAIT_GATEWAY_PORT="$port" EVOGAIT_API_TOKEN="$token" EVOGAIT_DATA_VOLUME="$volume" \
   EVOGAIT_DDS_DOMAIN=$((200 + RANDOM % 30)) EVOGAIT_SIMULATOR_THREADS=1 EVOGAIT_POLL=0.5
-unset EVOGAIT_DDS_PROFILE EVOGAIT_DISCOVERY_SERVER
+unset EVOGAIT_DDS_PROFILE EVOGAIT_DISCOVERY_SERVER EVOGAIT_DISCOVERY_PORT
+if [ "$discovery" = 1 ]; then
+  export EVOGAIT_DISCOVERY_PORT=$((21000 + RANDOM % 2000))
+  export EVOGAIT_DDS_PROFILE=/etc/evogait/dds/discovery-server.xml
+  if [ "$network" = host ]; then
+    export EVOGAIT_DISCOVERY_SERVER="127.0.0.1:$EVOGAIT_DISCOVERY_PORT"
+  else
+    export EVOGAIT_DISCOVERY_SERVER="discovery-server:$EVOGAIT_DISCOVERY_PORT"
+  fi
+  compose_files+=(--profile discovery)
+  dds="discovery-server.xml, clients of the discovery-server service at $EVOGAIT_DISCOVERY_SERVER"
+elif [ "$network" = host ]; then
+  dds="loopback.xml (UDP on 127.0.0.1)"
+else
+  dds="lan.xml (UDP, multicast discovery)"
+fi
+if [ "$network" = host ]; then
+  log "network: HOST networking (docker/compose.host.yaml): this engine cannot run containers on a bridge network (or EVOGAIT_DOCKER_NETWORK=host); DDS: $dds"
+else
+  log "network: a compose bridge network; DDS: $dds"
+fi
 api="http://127.0.0.1:$port/api/v1"
 
 log "starting the stack: project $project, $simulators simulators, DDS domain $EVOGAIT_DDS_DOMAIN, gateway on 127.0.0.1:$port"
@@ -365,9 +387,14 @@ for _ in $(seq 60); do
   sleep 1
 done
 [ "$health" = healthy ] || fail "gateway container health: $health"
+if [ "$discovery" = 1 ]; then
+  compose logs --no-color gateway 2>&1 | grep -q "discovery server $EVOGAIT_DISCOVERY_SERVER ->" ||
+    fail "the gateway did not resolve the discovery server"
+  log "discovery server: $(compose logs --no-color gateway 2>&1 | grep -o "discovery server $EVOGAIT_DISCOVERY_SERVER -> [0-9.:]*" | head -n 1)"
+fi
 users=$(for c in $(compose ps -q); do docker exec "$c" id -un; done | sort | uniq -c | tr -s ' ' | tr '\n' ' ')
 log "gateway container: $health; users in the containers: $users"
 [[ $users != *root* ]] || fail "a container runs as root"
 
-log "PASS: images built, stack up on $network networking, experiment $id completed with 12 stored evaluations"
+log "PASS: images built, stack up on $network networking (DDS: ${dds%% *}), experiment $id completed with 12 stored evaluations"
 exit 0

@@ -6,6 +6,7 @@ add_library(evogait_sim
   src/physics_world.cpp
   src/trial.cpp
   src/trial_json.cpp
+  src/robust.cpp
 )
 target_include_directories(evogait_sim PUBLIC include)
 target_link_libraries(evogait_sim PUBLIC evogait_gait evogait_robot PRIVATE evogait_bullet)

@@ -172,6 +172,7 @@ void EvolutionApp::OnResult(const void* p) {
   a.outcome.result = dds::ResultFromMsg(r);
   a.outcome.wall_time_s = r.wall_time_s();
   a.outcome.worker = r.worker_id();
+  a.outcome.conditions_json = r.conditions_json();
   {
     std::lock_guard<std::mutex> lock(run->mutex);
     run->inbox.push_back(std::move(a));
@@ -296,6 +297,7 @@ void EvolutionApp::Dispatch() {
     r.genes(dds::ToMsg(job.genome));
     r.trial_options_json(sim::ToJson(job.options).dump());
     r.record(false);
+    if (job.robust.conditions > 0) r.robust_options_json(sim::ToJson(job.robust).dump());
     if (!dds_->requests.Write(r)) std::cerr << "evogait-evolution: could not send request " << a.request_id << "\n";
   }
 }

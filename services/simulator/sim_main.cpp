@@ -15,6 +15,7 @@
 #include "evogait/experiment/experiment_config.h"
 #include "evogait/store/store.h"
 #include "evogait/gait/genome.h"
+#include "evogait/sim/robust.h"
 #include "evogait/sim/trial.h"
 #include "evogait/sim/trial_json.h"
 
@@ -72,6 +73,17 @@ int main(int argc, char** argv) {
   eval->add_option("--options", options_path, "trial options JSON file");
   eval->add_option("--record", record_path, "write the trajectory to this JSON file");
 
+  auto* validate = app.add_subcommand("validate", "run a genome under fresh perturbed conditions and report how it holds up");
+  std::string validate_genome, validate_options;
+  int validate_conditions = 50;
+  long long validate_seed = 1;
+  validate->add_option("--genome", validate_genome, "genome JSON file")->required();
+  validate->add_option("--conditions", validate_conditions, "number of conditions")->check(CLI::Range(1, 1000))->capture_default_str();
+  validate->add_option("--seed", validate_seed, "seed of the validation conditions")->capture_default_str();
+  validate->add_option("--options", validate_options, "trial options JSON file (nominal settings)");
+  bool validate_per_condition = false;
+  validate->add_flag("--per-condition", validate_per_condition, "include every condition's indicators");
+
   auto* bench = app.add_subcommand("bench", "measure trial throughput on one core");
   int trials = 5;
   std::string bench_genome = std::string(EVOGAIT_CONFIG_DIR) + "/genomes/walking.json";
@@ -91,6 +103,7 @@ int main(int argc, char** argv) {
         throw Error(ErrorCode::kInvalidArgument, "evaluate: give --genome FILE or --db FILE --evaluation ID");
       evogait::gait::Genome genome;
       evogait::sim::TrialOptions options;
+      evogait::sim::RobustOptions robust;  // a stored robust evaluation replays all its conditions
       if (!db_path.empty()) {
         if (!std::filesystem::exists(db_path)) throw Error(ErrorCode::kNotFound, "database " + db_path + ": no such file");
         const auto store = evogait::store::Store::Open(db_path);
@@ -100,6 +113,7 @@ int main(int argc, char** argv) {
         const auto exp = store->GetExperiment(row->experiment_id);
         const auto config = evogait::experiment::ExperimentConfigFromJson(evogait::ParseJson(exp->config_json, "stored configuration"));
         options = config.trial;
+        robust = config.robust;
         options.seed = evogait::experiment::TrialSeed(config.seed, row->generation, row->individual);
       } else {
         genome = LoadGenome(genome_path);
@@ -115,10 +129,24 @@ int main(int argc, char** argv) {
       }
       evogait::sim::Validate(options);
       evogait::sim::Trajectory trajectory;
-      const auto result =
-          evogait::sim::EvaluateGait(*model, genome, options, record_path.empty() ? nullptr : &trajectory);
+      const auto result = robust.conditions > 0 && record_path.empty()
+                              ? evogait::sim::EvaluateGenome(*model, genome, options, robust).summary
+                              : evogait::sim::EvaluateGait(*model, genome, options, record_path.empty() ? nullptr : &trajectory);
       if (!record_path.empty()) WriteFile(record_path, evogait::sim::ToJson(trajectory).dump());
       std::cout << evogait::sim::ToJson(result).dump() << "\n";
+      return 0;
+    }
+    if (*validate) {
+      const auto genome = LoadGenome(validate_genome);
+      evogait::sim::TrialOptions options;
+      if (!validate_options.empty())
+        options = evogait::sim::TrialOptionsFromJson(
+            evogait::ParseJson(ReadFile(validate_options, "options"), "options " + validate_options), "trial");
+      if (validate_seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
+      auto report = evogait::sim::ValidateGenome(*model, genome, options, evogait::sim::ConditionRanges{},
+                                                 validate_conditions, static_cast<std::uint64_t>(validate_seed));
+      if (!validate_per_condition) report.erase("per_condition");
+      std::cout << report.dump() << "\n";
       return 0;
     }
     if (*bench) {

@@ -8,6 +8,7 @@
 #include "evogait/common/json_fields.h"
 #include "evogait/dds/convert.h"
 #include "evogait/dds/participant.h"
+#include "evogait/sim/robust.h"
 #include "evogait/sim/trial_json.h"
 #include "evogaitPubSubTypes.h"
 
@@ -121,10 +122,20 @@ void WorkerApp::Work() {
           req.trial_options_json().empty() ? nlohmann::json::object() : ParseJson(req.trial_options_json(), "trial_options_json"),
           "trial");
       const gait::Genome genome = dds::FromMsg(req.genes());
-      sim::Trajectory trajectory;
-      const auto result = sim::EvaluateGait(*model_, genome, options, req.record() ? &trajectory : nullptr);
-      dds::FillResult(result, out);
-      if (req.record()) out.trajectory_json(sim::ToJson(trajectory).dump());
+      const sim::RobustOptions robust =
+          req.robust_options_json().empty()
+              ? sim::RobustOptions{}
+              : sim::RobustOptionsFromJson(ParseJson(req.robust_options_json(), "robust_options_json"), "robust");
+      if (req.record() || robust.conditions == 0) {
+        sim::Trajectory trajectory;
+        const auto result = sim::EvaluateGait(*model_, genome, options, req.record() ? &trajectory : nullptr);
+        dds::FillResult(result, out);
+        if (req.record()) out.trajectory_json(sim::ToJson(trajectory).dump());
+      } else {
+        const auto e = sim::EvaluateGenome(*model_, genome, options, robust);
+        dds::FillResult(e.summary, out);
+        out.conditions_json(e.ConditionsJson().dump());
+      }
       out.ok(true);
     } catch (const std::exception& e) {
       out.ok(false);

@@ -82,4 +82,63 @@ TEST(Indicators, BackwardsAndEmpty) {
   EXPECT_FALSE(none.fell);
 }
 
+namespace {
+SoleSample Flat(double x, double y, double z) {
+  SoleSample s{};
+  const double dx[4] = {0.08, 0.08, -0.08, -0.08}, dy[4] = {0.04, -0.04, 0.04, -0.04};
+  for (int c = 0; c < 4; ++c) {
+    s.x_m[static_cast<std::size_t>(c)] = x + dx[c];
+    s.y_m[static_cast<std::size_t>(c)] = y + dy[c];
+    s.z_m[static_cast<std::size_t>(c)] = z;
+  }
+  return s;
+}
+}  // namespace
+
+// A foot sliding on the ground at 0.1 m/s while the other stands still: mean slip 0.05 m/s.
+TEST(Artefacts, SlidingFootIsSlip) {
+  ArtefactAccumulator a;
+  for (int k = 0; k <= 100; ++k) a.Add(k * 0.01, Flat(0.1 * k * 0.01, 0.05, 0.0), Flat(0.0, -0.05, 0.0));
+  Indicators ind;
+  a.Finish(ind);
+  EXPECT_NEAR(ind.foot_slip_mps, 0.05, 1e-9);
+  EXPECT_EQ(ind.flight_share, 0.0);
+}
+
+// A foot lifted while it moves forward is a step, not slip.
+TEST(Artefacts, LiftedFootIsNotSlip) {
+  ArtefactAccumulator a;
+  for (int k = 0; k <= 100; ++k) a.Add(k * 0.01, Flat(0.1 * k * 0.01, 0.05, 0.02), Flat(0.0, -0.05, 0.0));
+  Indicators ind;
+  a.Finish(ind);
+  EXPECT_NEAR(ind.foot_slip_mps, 0.0, 1e-12);
+}
+
+// A foot rolling over its front edge keeps the touching corners still: no slip.
+TEST(Artefacts, RollingIsNotSlip) {
+  ArtefactAccumulator a;
+  for (int k = 0; k <= 10; ++k) {
+    SoleSample s = Flat(0.0, 0.0, 0.0);
+    s.x_m[2] += 0.001 * k;  // the heel corners rise and move
+    s.x_m[3] += 0.001 * k;
+    s.z_m[2] = s.z_m[3] = 0.005 * k;
+    a.Add(k * 0.01, s, Flat(0.0, -0.1, 0.0));
+  }
+  Indicators ind;
+  a.Finish(ind);
+  EXPECT_NEAR(ind.foot_slip_mps, 0.0, 1e-12);
+}
+
+// Both feet in the air for half the time: flight share one half.
+TEST(Artefacts, FlightShare) {
+  ArtefactAccumulator a;
+  for (int k = 0; k <= 100; ++k) {
+    const double z = (k > 50) ? 0.01 : 0.0;
+    a.Add(k * 0.01, Flat(0, 0.05, z), Flat(0, -0.05, z));
+  }
+  Indicators ind;
+  a.Finish(ind);
+  EXPECT_NEAR(ind.flight_share, 0.5, 1e-9);
+}
+
 }  // namespace evogait::sim

@@ -60,12 +60,31 @@ TEST(Store, MigratesFromEveryEarlierVersion) {
       auto old = Store::OpenAtVersion(path, v);
       EXPECT_EQ(old->SchemaVersion(), v);
       id = old->CreateExperiment("old", "ga", "{}", 1, 4);
-      ASSERT_TRUE(old->InsertEvaluation(Eval(id, 0, 0, 0.5)));
     }
+    // A row written with the version-1 columns only, as a program of that version would.
+    sqlite3* db = nullptr;
+    sqlite3_open(path.c_str(), &db);
+    ASSERT_EQ(sqlite3_exec(db,
+                           ("INSERT INTO evaluations (experiment_id, generation, individual, frequency_hz, "
+                            "hip_pitch_amplitude_deg, hip_pitch_offset_deg, knee_pitch_amplitude_deg, "
+                            "knee_pitch_phase_rad, knee_pitch_offset_deg, ankle_pitch_amplitude_deg, "
+                            "ankle_pitch_phase_rad, ankle_pitch_offset_deg, swing_amplitude, distance_m, speed_mps, "
+                            "lateral_deviation_m, accumulated_deviation_m, fell, fall_time_s, gait_time_s, "
+                            "max_tilt_deg, min_torso_height_m, fitness, sim_time_s, wall_time_s, worker) VALUES (" +
+                            std::to_string(id) + ", 0, 0, 1, 0, -20, 0, 0, 40, 0, 0, -20, 0, 0.1, 0.01, 0, 0, 0, -1, 10, 1, 0.3, 0.5, 11, 0.2, 'old')")
+                               .c_str(),
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
     auto store = Store::Open(path);
     EXPECT_EQ(store->SchemaVersion(), Store::LatestSchemaVersion());
     EXPECT_EQ(store->GetExperiment(id)->evaluations_done, 1);
     EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM sqlite_master WHERE name='evaluations_by_fitness'"), 1);
+    const auto row = store->Best(id);
+    ASSERT_TRUE(row);
+    EXPECT_EQ(row->fitness, 0.5);
+    EXPECT_EQ(row->foot_slip_mps, 0.0);  // columns added later default sensibly
+    EXPECT_TRUE(row->conditions_json.empty());
   }
 }
 

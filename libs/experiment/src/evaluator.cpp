@@ -26,7 +26,9 @@ void LocalEvaluator::Evaluate(const std::vector<EvaluationJob>& jobs,
       out.worker = worker_;
       const auto start = std::chrono::steady_clock::now();
       try {
-        out.result = sim::EvaluateGait(*model_, jobs[i].genome, jobs[i].options);
+        const auto e = sim::EvaluateGenome(*model_, jobs[i].genome, jobs[i].options, jobs[i].robust);
+        out.result = e.summary;
+        if (!e.conditions.empty()) out.conditions_json = e.ConditionsJson().dump();
       } catch (...) {
         std::lock_guard<std::mutex> lock(done_mutex);
         if (!error) error = std::current_exception();

@@ -83,6 +83,10 @@ void Validate(const ExperimentConfig& c) {
     }
   }
   sim::Validate(c.trial);
+  sim::Validate(c.robust.ranges, "robust.ranges");
+  if (c.robust.conditions * c.EvaluationsTotal() > 4 * kMaxEvaluations)
+    ThrowInvalid("robust.conditions: " + std::to_string(c.robust.conditions * c.EvaluationsTotal()) +
+                 " trials exceed the limit of " + std::to_string(4 * kMaxEvaluations));
   if (c.trial.duration_s > kMaxTrialDurationS)
     ThrowInvalid("trial.duration_s: at most " + std::to_string(static_cast<int>(kMaxTrialDurationS)) + " s per trial");
 }
@@ -91,7 +95,7 @@ ExperimentConfig ExperimentConfigFromJson(const nlohmann::json& j) {
   RequireObjectWithKeys(j, "",
                         {"name", "algorithm", "population_size", "generations", "seed", "ga", "cmaes",
                          "fitness", "trial", "fixed_genes", "snap_to_levels", "initial",
-                         "initial_genomes", "initial_spread"});
+                         "initial_genomes", "initial_spread", "robust"});
   ExperimentConfig c;
   ReadOptionalString(j, "name", "", c.name);
   ReadOptionalString(j, "algorithm", "", c.algorithm);
@@ -126,6 +130,7 @@ ExperimentConfig ExperimentConfigFromJson(const nlohmann::json& j) {
     if (!f.is_object()) ThrowInvalid("fixed_genes: expected a JSON object");
     for (const auto& item : f.items()) c.fixed_genes[item.key()] = ReadNumber(f, item.key(), "fixed_genes");
   }
+  if (j.contains("robust")) c.robust = sim::RobustOptionsFromJson(j["robust"], "robust");
   ReadOptionalBool(j, "snap_to_levels", "", c.snap_to_levels);
   ReadOptionalString(j, "initial", "", c.initial);
   ReadOptionalNumber(j, "initial_spread", "", c.initial_spread);
@@ -166,7 +171,8 @@ nlohmann::json ToJson(const ExperimentConfig& c) {
           {"snap_to_levels", c.snap_to_levels},
           {"initial", c.initial},
           {"initial_genomes", genomes},
-          {"initial_spread", c.initial_spread}};
+          {"initial_spread", c.initial_spread},
+          {"robust", sim::ToJson(c.robust)}};
 }
 
 long long PlannedEvaluations(const ExperimentConfig& c) {

@@ -47,6 +47,9 @@ store::EvaluationRow MakeRow(std::int64_t experiment_id, const EvaluationJob& jo
   r.sim_time_s = out.result.sim_time_s;
   r.wall_time_s = out.wall_time_s;
   r.worker = out.worker;
+  r.foot_slip_mps = i.foot_slip_mps;
+  r.flight_share = i.flight_share;
+  r.conditions_json = out.conditions_json;
   return r;
 }
 
@@ -62,6 +65,8 @@ sim::TrialResult ResultFromRow(const store::EvaluationRow& r) {
   i.gait_time_s = r.gait_time_s;
   i.max_tilt_deg = r.max_tilt_deg;
   i.min_torso_height_m = r.min_torso_height_m;
+  i.foot_slip_mps = r.foot_slip_mps;
+  i.flight_share = r.flight_share;
   t.fitness = r.fitness;
   t.sim_time_s = r.sim_time_s;
   return t;
@@ -121,6 +126,7 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
       GeneKey v = KeyOf(points[k]);
       job.genome = gait::FromVector(v);
       job.options = config.trial;
+      job.robust = config.robust;
       job.options.seed = TrialSeed(config.seed, g, static_cast<int>(k));
       // Identical genome and options give identical results: reuse what is stored. (The trial
       // seed only matters with start noise, so reuse is exact only without it.)
@@ -180,6 +186,7 @@ nlohmann::json EvaluationToJson(const store::EvaluationRow& r) {
           {"fitness", r.fitness},
           {"wall_time_s", r.wall_time_s},
           {"worker", r.worker},
+          {"conditions", r.conditions_json.empty() ? nlohmann::json(nullptr) : ParseJson(r.conditions_json, "conditions")},
           {"created_at", r.created_at}};
 }
 

@@ -45,6 +45,43 @@ Indicators IndicatorAccumulator::Finish() const {
   return out;
 }
 
+void ArtefactAccumulator::Add(double t_s, const SoleSample& left, const SoleSample& right) {
+  const SoleSample now[2] = {left, right};
+  if (started_) {
+    const double dt = t_s - last_t_;
+    bool any = false;
+    for (int k = 0; k < 2; ++k) {
+      double moved = 0.0;
+      int touching = 0;
+      bool contact = false;
+      for (std::size_t c = 0; c < 4; ++c) {
+        const bool after = now[k].z_m[c] < contact_height_m_;
+        contact = contact || after;
+        if (after && last_[k].z_m[c] < contact_height_m_) {
+          moved += std::hypot(now[k].x_m[c] - last_[k].x_m[c], now[k].y_m[c] - last_[k].y_m[c]);
+          ++touching;
+        }
+      }
+      any = any || contact;
+      if (touching > 0) {
+        slip_m_ += moved / touching;  // the sole's mean sliding distance over this interval
+        contact_s_ += dt;
+      }
+    }
+    if (!any) flight_s_ += dt;
+    total_s_ += dt;
+  }
+  started_ = true;
+  last_t_ = t_s;
+  last_[0] = left;
+  last_[1] = right;
+}
+
+void ArtefactAccumulator::Finish(Indicators& ind) const {
+  ind.foot_slip_mps = contact_s_ > 0.0 ? slip_m_ / contact_s_ : 0.0;
+  ind.flight_share = total_s_ > 0.0 ? flight_s_ / total_s_ : 0.0;
+}
+
 Indicators ComputeIndicators(const std::vector<TorsoSample>& samples, FallLimits limits) {
   IndicatorAccumulator acc(limits);
   for (const auto& s : samples) {

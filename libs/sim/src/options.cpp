@@ -18,14 +18,23 @@ void RequireRange(double v, double lo, double hi, const std::string& name) {
 }  // namespace
 
 std::string_view ToString(FitnessPreset p) {
-  return p == FitnessPreset::kOriginal ? "original" : "paper";
+  switch (p) {
+    case FitnessPreset::kOriginal:
+      return "original";
+    case FitnessPreset::kUpright:
+      return "upright";
+    case FitnessPreset::kPaper:
+      break;
+  }
+  return "paper";
 }
 
 FitnessPreset FitnessPresetFromString(std::string_view s, std::string_view path) {
   if (s == "paper") return FitnessPreset::kPaper;
   if (s == "original") return FitnessPreset::kOriginal;
+  if (s == "upright") return FitnessPreset::kUpright;
   ThrowInvalid(std::string(path) + ": unknown preset \"" + std::string(s) +
-               "\" (expected \"paper\" or \"original\")");
+               "\" (expected \"paper\", \"upright\" or \"original\")");
 }
 
 void Validate(const TrialOptions& o) {
@@ -42,6 +51,11 @@ void Validate(const TrialOptions& o) {
   RequireRange(o.physics.foot_friction, 0.0, 10.0, "trial.physics.foot_friction");
   RequireRange(o.physics.body_friction, 0.0, 10.0, "trial.physics.body_friction");
   RequireRange(o.physics.gravity_mps2, 0.0, 100.0, "trial.physics.gravity_mps2");
+  RequireRange(o.physics.slope_deg, -15.0, 15.0, "trial.physics.slope_deg");
+  for (double m : o.physics.body_mass_scale) RequireRange(m, 0.5, 2.0, "trial.physics.body_mass_scale[]");
+  RequireRange(o.physics.push_impulse_n_s, 0.0, 20.0, "trial.physics.push_impulse_n_s");
+  RequireRange(o.physics.push_direction_rad, -7.0, 7.0, "trial.physics.push_direction_rad");
+  RequireRange(o.physics.push_time_s, 0.0, 600.0, "trial.physics.push_time_s");
   RequireRange(o.servo.control_rate_hz, 1.0, 1000.0, "trial.servo.control_rate_hz");
   RequireRange(o.servo.position_gain_per_s, 0.1, 10000.0, "trial.servo.position_gain_per_s");
   RequireRange(o.servo.effort_scale, 0.01, 100.0, "trial.servo.effort_scale");
@@ -50,18 +64,23 @@ void Validate(const TrialOptions& o) {
   RequireRange(o.fitness.speed_weight, 0.0, 1e6, "trial.fitness.speed_weight");
   RequireRange(o.fitness.lineality_weight, 0.0, 1e6, "trial.fitness.lineality_weight");
   RequireRange(o.fitness.stability_weight, 0.0, 1e6, "trial.fitness.stability_weight");
+  RequireRange(o.fitness.upright_credit, 0.0, 1e6, "trial.fitness.upright_credit");
+  RequireRange(o.fitness.slip_weight, 0.0, 1e6, "trial.fitness.slip_weight");
 }
 
 FitnessOptions FitnessOptionsFromJson(const nlohmann::json& j, std::string_view path,
                                       FitnessOptions f) {
   RequireObjectWithKeys(j, path,
-                        {"preset", "speed_weight", "lineality_weight", "stability_weight"});
+                        {"preset", "speed_weight", "lineality_weight", "stability_weight",
+                         "upright_credit", "slip_weight"});
   std::string preset(ToString(f.preset));
   ReadOptionalString(j, "preset", path, preset);
   f.preset = FitnessPresetFromString(preset, JoinPath(path, "preset"));
   ReadOptionalNumber(j, "speed_weight", path, f.speed_weight);
   ReadOptionalNumber(j, "lineality_weight", path, f.lineality_weight);
   ReadOptionalNumber(j, "stability_weight", path, f.stability_weight);
+  ReadOptionalNumber(j, "upright_credit", path, f.upright_credit);
+  ReadOptionalNumber(j, "slip_weight", path, f.slip_weight);
   return f;
 }
 
@@ -69,7 +88,9 @@ nlohmann::json ToJson(const FitnessOptions& f) {
   return {{"preset", ToString(f.preset)},
           {"speed_weight", f.speed_weight},
           {"lineality_weight", f.lineality_weight},
-          {"stability_weight", f.stability_weight}};
+          {"stability_weight", f.stability_weight},
+          {"upright_credit", f.upright_credit},
+          {"slip_weight", f.slip_weight}};
 }
 
 TrialOptions TrialOptionsFromJson(const nlohmann::json& j, std::string_view path,
@@ -98,7 +119,8 @@ TrialOptions TrialOptionsFromJson(const nlohmann::json& j, std::string_view path
     const auto& pj = j["physics"];
     RequireObjectWithKeys(pj, p,
                           {"time_step_s", "solver_iterations", "foot_friction", "body_friction",
-                           "gravity_mps2"});
+                           "gravity_mps2", "slope_deg", "body_mass_scale", "push_impulse_n_s",
+                           "push_direction_rad", "push_time_s"});
     ReadOptionalNumber(pj, "time_step_s", p, o.physics.time_step_s);
     long long it = o.physics.solver_iterations;
     ReadOptionalInt(pj, "solver_iterations", p, it);
@@ -107,6 +129,19 @@ TrialOptions TrialOptionsFromJson(const nlohmann::json& j, std::string_view path
     ReadOptionalNumber(pj, "foot_friction", p, o.physics.foot_friction);
     ReadOptionalNumber(pj, "body_friction", p, o.physics.body_friction);
     ReadOptionalNumber(pj, "gravity_mps2", p, o.physics.gravity_mps2);
+    ReadOptionalNumber(pj, "slope_deg", p, o.physics.slope_deg);
+    ReadOptionalNumber(pj, "push_impulse_n_s", p, o.physics.push_impulse_n_s);
+    ReadOptionalNumber(pj, "push_direction_rad", p, o.physics.push_direction_rad);
+    ReadOptionalNumber(pj, "push_time_s", p, o.physics.push_time_s);
+    if (pj.contains("body_mass_scale")) {
+      const auto& a = pj["body_mass_scale"];
+      if (!a.is_array()) ThrowInvalid(JoinPath(p, "body_mass_scale") + ": expected an array of numbers");
+      o.physics.body_mass_scale.clear();
+      for (const auto& v : a) {
+        if (!v.is_number()) ThrowInvalid(JoinPath(p, "body_mass_scale") + ": expected an array of numbers");
+        o.physics.body_mass_scale.push_back(v.get<double>());
+      }
+    }
   }
   if (j.contains("servo")) {
     const std::string p = JoinPath(path, "servo");
@@ -137,7 +172,12 @@ nlohmann::json ToJson(const TrialOptions& o) {
             {"solver_iterations", o.physics.solver_iterations},
             {"foot_friction", o.physics.foot_friction},
             {"body_friction", o.physics.body_friction},
-            {"gravity_mps2", o.physics.gravity_mps2}}},
+            {"gravity_mps2", o.physics.gravity_mps2},
+            {"slope_deg", o.physics.slope_deg},
+            {"body_mass_scale", o.physics.body_mass_scale},
+            {"push_impulse_n_s", o.physics.push_impulse_n_s},
+            {"push_direction_rad", o.physics.push_direction_rad},
+            {"push_time_s", o.physics.push_time_s}}},
           {"servo",
            {{"control_rate_hz", o.servo.control_rate_hz},
             {"position_gain_per_s", o.servo.position_gain_per_s},

@@ -76,6 +76,7 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // index = body - 1
   std::vector<Eigen::Isometry3d> com_in_body;  // principal COM frame in each body's frame
   std::vector<double> targets;                 // index = body
+  btVector3 torso_force{0, 0, 0};
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
 
@@ -122,7 +123,10 @@ btCompoundShape* PhysicsWorld::Impl::MakeShape(const robot::Body& b, const Eigen
 }
 
 void PhysicsWorld::Impl::Build() {
-  world.setGravity(btVector3(0, 0, btScalar(-physics.gravity_mps2)));
+  // A slope of angle a (uphill along +x) is the flat ground with gravity tilted by a about y.
+  const double slope = physics.slope_deg * M_PI / 180.0;
+  world.setGravity(btVector3(btScalar(-physics.gravity_mps2 * std::sin(slope)), 0,
+                             btScalar(-physics.gravity_mps2 * std::cos(slope))));
   auto& info = world.getSolverInfo();
   info.m_numIterations = physics.solver_iterations;
   // Without two friction directions, friction on flat ground acts along one world axis only.
@@ -140,6 +144,9 @@ void PhysicsWorld::Impl::Build() {
 
   const auto& bodies = model.tree().bodies;
   const int links = static_cast<int>(bodies.size()) - 1;
+  auto mass_scale = [&](std::size_t i) {
+    return i < physics.body_mass_scale.size() ? physics.body_mass_scale[i] : 1.0;
+  };
   com_in_body.resize(bodies.size());
   std::vector<Principal> principal(bodies.size());
   for (std::size_t i = 0; i < bodies.size(); ++i) {
@@ -148,8 +155,8 @@ void PhysicsWorld::Impl::Build() {
     com_in_body[i].linear() = principal[i].rotation;
     com_in_body[i].translation() = bodies[i].inertial.com_m;
   }
-  body = std::make_unique<btMultiBody>(links, btScalar(bodies[0].inertial.mass_kg),
-                                       ToBt(principal[0].diagonal), false, false);
+  body = std::make_unique<btMultiBody>(links, btScalar(bodies[0].inertial.mass_kg * mass_scale(0)),
+                                       ToBt(Eigen::Vector3d(principal[0].diagonal * mass_scale(0))), false, false);
   for (int i = 1; i <= links; ++i) {
     const auto& b = bodies[static_cast<std::size_t>(i)];
     const auto p = static_cast<std::size_t>(b.parent);
@@ -160,7 +167,9 @@ void PhysicsWorld::Impl::Build() {
     const Eigen::Vector3d pivot_in_parent_com = parent_com.inverse() * b.joint_in_parent.translation();
     const Eigen::Vector3d pivot_to_com_in_this = this_com.linear().transpose() * this_com.translation();
     const Eigen::Vector3d axis_in_this = this_com.linear().transpose() * b.axis;
-    body->setupRevolute(i - 1, btScalar(b.inertial.mass_kg), ToBt(principal[static_cast<std::size_t>(i)].diagonal),
+    const double scale = mass_scale(static_cast<std::size_t>(i));
+    body->setupRevolute(i - 1, btScalar(b.inertial.mass_kg * scale),
+                        ToBt(Eigen::Vector3d(principal[static_cast<std::size_t>(i)].diagonal * scale)),
                         b.parent - 1, ToBt(Eigen::Matrix3d(parent_com_to_this_com.linear().transpose())),
                         ToBt(axis_in_this), ToBt(pivot_in_parent_com), ToBt(pivot_to_com_in_this), true);
   }
@@ -270,6 +279,7 @@ void PhysicsWorld::Step() {
     const double v = ServoVelocityCommand(im.targets[b], q, im.servo.position_gain_per_s, im.model.limits()[b]);
     im.motors[i]->setVelocityTarget(btScalar(v), 1);
   }
+  if (!im.torso_force.isZero()) im.body->addBaseForce(im.torso_force);
   im.world.stepSimulation(btScalar(im.physics.time_step_s), 0, btScalar(im.physics.time_step_s));
   time_s_ += im.physics.time_step_s;
 }
@@ -299,6 +309,27 @@ gait::LegTargets PhysicsWorld::JointAngles() const {
     q[j] = b > 0 ? double(im.body->getJointPos(b - 1)) : 0.0;
   }
   return q;
+}
+
+void PhysicsWorld::SetTorsoForce(double fx_n, double fy_n) {
+  impl_->torso_force = btVector3(btScalar(fx_n), btScalar(fy_n), 0);
+}
+
+std::array<PhysicsWorld::SoleState, 2> PhysicsWorld::Soles() const {
+  const auto& im = *impl_;
+  std::array<SoleState, 2> out{};
+  int k = 0;
+  for (const Sole* s : {&im.model.left_sole(), &im.model.right_sole()}) {
+    const btTransform& com = im.body->getLink(s->body - 1).m_cachedWorldTransform;
+    const Eigen::Isometry3d to_com = im.com_in_body[static_cast<std::size_t>(s->body)].inverse();
+    SoleState& state = out[static_cast<std::size_t>(k++)];
+    const auto corners = s->Corners();
+    for (std::size_t c = 0; c < corners.size(); ++c) {
+      const btVector3 w = com * ToBt(Eigen::Vector3d(to_com * corners[c]));
+      state.corners_m[c] = Eigen::Vector3d(w.x(), w.y(), w.z());
+    }
+  }
+  return out;
 }
 
 double PhysicsWorld::LowestSoleCornerZ() const {

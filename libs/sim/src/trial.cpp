@@ -77,16 +77,37 @@ TrialResult EvaluateGait(const SimModel& model, const gait::Genome& genome,
   const gait::GaitPattern pattern = gait::MakePattern(genome);
   IndicatorAccumulator acc(limits);
   acc.Add(after_settle);
+  ArtefactAccumulator artefacts;
+  auto sample_soles = [&](double t) {
+    const auto soles = world.Soles();
+    SoleSample s[2];
+    for (int k = 0; k < 2; ++k) {
+      for (std::size_t c = 0; c < 4; ++c) {
+        s[k].x_m[c] = soles[static_cast<std::size_t>(k)].corners_m[c].x();
+        s[k].y_m[c] = soles[static_cast<std::size_t>(k)].corners_m[c].y();
+        s[k].z_m[c] = soles[static_cast<std::size_t>(k)].corners_m[c].z();
+      }
+    }
+    artefacts.Add(t, s[0], s[1]);
+  };
+  sample_soles(0.0);
+  const auto& push = options.physics;
   const long long ticks = std::max(1LL, StepsFor(options.duration_s, tick_s));
   for (long long k = 0; k < ticks && !acc.fallen(); ++k) {
     const double t_gait = static_cast<double>(k) * tick_s;
     world.SetTargets(gait::BlendedTargets(pattern, t_gait, options.blend_s));
+    // A push is an impulse spread over the one control tick that contains push_time_s.
+    const bool pushing = push.push_impulse_n_s > 0.0 && push.push_time_s >= t_gait && push.push_time_s < t_gait + tick_s;
+    const double f = pushing ? push.push_impulse_n_s / tick_s : 0.0;
+    world.SetTorsoForce(f * std::cos(push.push_direction_rad), f * std::sin(push.push_direction_rad));
     for (long long s = 0; s < steps_per_tick; ++s) advance();
     acc.Add(world.Torso(static_cast<double>(k + 1) * tick_s));
+    sample_soles(static_cast<double>(k + 1) * tick_s);
   }
 
   result.indicators = acc.Finish();
-  result.fitness = Fitness(result.indicators, options.fitness);
+  artefacts.Finish(result.indicators);
+  result.fitness = Fitness(result.indicators, options.fitness, options.duration_s);
   result.sim_time_s = world.time_s();
   result.physics_steps = step;
   return result;

@@ -15,6 +15,8 @@ nlohmann::json ToJson(const TrialResult& r) {
           {"max_tilt_deg", i.max_tilt_deg},
           {"min_torso_height_m", i.min_torso_height_m},
           {"physics_steps", r.physics_steps},
+          {"foot_slip_mps", i.foot_slip_mps},
+          {"flight_share", i.flight_share},
           {"fitness", r.fitness}};
 }
 

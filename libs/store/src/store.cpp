@@ -62,7 +62,7 @@ constexpr std::string_view kEvaluationColumns =
     "ankle_pitch_amplitude_deg, ankle_pitch_phase_rad, ankle_pitch_offset_deg, swing_amplitude, "
     "distance_m, speed_mps, lateral_deviation_m, accumulated_deviation_m, fell, fall_time_s, "
     "gait_time_s, max_tilt_deg, min_torso_height_m, fitness, sim_time_s, wall_time_s, worker, "
-    "created_at";
+    "created_at, foot_slip_mps, flight_share, COALESCE(conditions, '')";
 
 EvaluationRow ReadEvaluation(const Stmt& s) {
   EvaluationRow r;
@@ -85,6 +85,9 @@ EvaluationRow ReadEvaluation(const Stmt& s) {
   r.wall_time_s = s.Real(25);
   r.worker = s.Text(26);
   r.created_at = s.Text(27);
+  r.foot_slip_mps = s.Real(28);
+  r.flight_share = s.Real(29);
+  r.conditions_json = s.Text(30);
   return r;
 }
 
@@ -273,8 +276,9 @@ bool Store::InsertEvaluation(const EvaluationRow& r) {
          "knee_pitch_phase_rad, knee_pitch_offset_deg, ankle_pitch_amplitude_deg, "
          "ankle_pitch_phase_rad, ankle_pitch_offset_deg, swing_amplitude, distance_m, speed_mps, "
          "lateral_deviation_m, accumulated_deviation_m, fell, fall_time_s, gait_time_s, "
-         "max_tilt_deg, min_torso_height_m, fitness, sim_time_s, wall_time_s, worker) VALUES "
-         "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+         "max_tilt_deg, min_torso_height_m, fitness, sim_time_s, wall_time_s, worker, foot_slip_mps, "
+         "flight_share, conditions) VALUES "
+         "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,NULLIF(?, ''))");
   const double reals[] = {r.distance_m,   r.speed_mps,   r.lateral_deviation_m, r.accumulated_deviation_m};
   const double after_fell[] = {r.fall_time_s, r.gait_time_s, r.max_tilt_deg,
                                r.min_torso_height_m, r.fitness, r.sim_time_s, r.wall_time_s};
@@ -287,6 +291,9 @@ bool Store::InsertEvaluation(const EvaluationRow& r) {
   s.Bind(i++, r.fell ? 1 : 0);
   for (double v : after_fell) s.Bind(i++, v);
   s.Bind(i++, r.worker);
+  s.Bind(i++, r.foot_slip_mps);
+  s.Bind(i++, r.flight_share);
+  s.Bind(i++, r.conditions_json);
   const int rc = s.StepResult();
   if (rc != SQLITE_DONE) Fail(impl_->db, "insert evaluation");
   return sqlite3_changes(impl_->db) > 0;

@@ -46,6 +46,8 @@ void FillResult(const sim::TrialResult& r, msg::EvaluationResult& m) {
   m.fitness(r.fitness);
   m.sim_time_s(r.sim_time_s);
   m.physics_steps(r.physics_steps);
+  m.foot_slip_mps(i.foot_slip_mps);
+  m.flight_share(i.flight_share);
 }
 
 sim::TrialResult ResultFromMsg(const msg::EvaluationResult& m) {
@@ -63,6 +65,8 @@ sim::TrialResult ResultFromMsg(const msg::EvaluationResult& m) {
   r.fitness = m.fitness();
   r.sim_time_s = m.sim_time_s();
   r.physics_steps = m.physics_steps();
+  i.foot_slip_mps = m.foot_slip_mps();
+  i.flight_share = m.flight_share();
   return r;
 }
 

@@ -11,6 +11,7 @@
 
 #include "evogait/gait/genome.h"
 #include "evogait/sim/options.h"
+#include "evogait/sim/robust.h"
 #include "evogait/sim/sim_model.h"
 #include "evogait/sim/trial.h"
 
@@ -21,12 +22,14 @@ struct EvaluationJob {
   int individual = 0;
   gait::Genome genome;
   sim::TrialOptions options;
+  sim::RobustOptions robust;
 };
 
 struct EvaluationOutcome {
   sim::TrialResult result;
   double wall_time_s = 0.0;
   std::string worker;
+  std::string conditions_json;  // robust evaluations: every condition's indicators
 };
 
 class Evaluator {

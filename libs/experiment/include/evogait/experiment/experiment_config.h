@@ -8,7 +8,9 @@
 // Optional: "cmaes": {"initial_sigma"}, "fixed_genes": {"frequency_hz": 1.0} (the paper fixes
 // the frequency), "snap_to_levels": true (the paper's discretised genome), "initial":
 // "uniform" | "stance" (the first population drawn around the neutral standing stance),
-// "initial_genomes": [genome, ...] (e.g. the best of an earlier experiment), "initial_spread".
+// "initial_genomes": [genome, ...] (e.g. the best of an earlier experiment), "initial_spread",
+// "robust": {"conditions": 4, "aggregate": "worst"} (each genome tried under perturbed
+// conditions, docs/gait-quality.md).
 #pragma once
 
 #include <cstdint>
@@ -21,6 +23,7 @@
 #include "evogait/evolve/optimizer.h"
 #include "evogait/gait/genome.h"
 #include "evogait/sim/options.h"
+#include "evogait/sim/robust.h"
 
 namespace evogait::experiment {
 
@@ -44,6 +47,7 @@ struct ExperimentConfig {
   std::vector<gait::Genome> initial_genomes;
   double initial_spread = 0.1;
   sim::TrialOptions trial;  // trial.fitness holds the "fitness" section
+  sim::RobustOptions robust;  // "robust": {"conditions", "aggregate", "k", "ranges"}
 
   // Upper bound of evaluations: population x generations (the grid may have fewer points).
   long long EvaluationsTotal() const;

@@ -8,6 +8,11 @@
 //   fitness = sqrt(d^3 / t) * sqrt(1 / max(dev, 1 mm)) * 10 / (10 + dev)
 //   with d = max(distance_m, 0), t = gait time, dev = lateral_deviation_m (their
 //   "directionality" y0 / (y0 + |y1 - y0|) with y shifted by 10 m).
+// "upright": shaped for search. Fallen -> upright_credit * (time upright / duration), not 0,
+//   so that early generations see a gradient towards standing longer; otherwise "paper" plus
+//   upright_credit. Any gait that walks the whole trial beats any gait that falls.
+// slip_weight (paper and upright): the score is divided by (1 + slip_weight * foot_slip_mps /
+//   max(speed, 0.05 m/s)), penalising speed that comes from sliding feet.
 #pragma once
 
 #include "evogait/sim/indicators.h"
@@ -15,6 +20,7 @@
 
 namespace evogait::sim {
 
-double Fitness(const Indicators& ind, const FitnessOptions& options);
+// duration_s: the planned gait time (the upright credit is relative to it).
+double Fitness(const Indicators& ind, const FitnessOptions& options, double duration_s);
 
 }  // namespace evogait::sim

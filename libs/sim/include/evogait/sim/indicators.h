@@ -13,6 +13,7 @@
 //   fell / fall_time_s      = first sample with torso height < h_min or tilt > tilt_max
 #pragma once
 
+#include <array>
 #include <vector>
 
 namespace evogait::sim {
@@ -39,6 +40,36 @@ struct Indicators {
   double gait_time_s = 0.0;
   double max_tilt_deg = 0.0;
   double min_torso_height_m = 0.0;
+  // Artefact indicators (ArtefactAccumulator): how much of the motion a real robot would not
+  // reproduce.
+  double foot_slip_mps = 0.0;  // mean horizontal speed of the soles while they touch the ground
+  double flight_share = 0.0;   // share of the gait time with neither sole on the ground
+};
+
+// Artefact indicators from the sole corners, sampled at the control rate. A corner touches
+// the ground when it is lower than contact_height_m. Over each interval between two samples:
+// a corner touching at both ends that moved horizontally by d is sliding at d / dt (a foot
+// rolling over an edge keeps that edge's corners still, so rolling is not slip); a sole with
+// any corner touching at the end is in contact. foot_slip_mps = the mean over soles in contact
+// of their touching corners' mean sliding speed; flight_share = the share of intervals that
+// end with neither sole in contact.
+struct SoleSample {
+  std::array<double, 4> x_m, y_m, z_m;  // the four bottom corners
+};
+
+class ArtefactAccumulator {
+ public:
+  explicit ArtefactAccumulator(double contact_height_m = 0.001) : contact_height_m_(contact_height_m) {}
+  void Add(double t_s, const SoleSample& left, const SoleSample& right);
+  // Writes foot_slip_mps and flight_share into `ind`.
+  void Finish(Indicators& ind) const;
+
+ private:
+  double contact_height_m_;
+  bool started_ = false;
+  double last_t_ = 0.0;
+  SoleSample last_[2]{};
+  double slip_m_ = 0.0, contact_s_ = 0.0, flight_s_ = 0.0, total_s_ = 0.0;
 };
 
 // Incremental form used inside trials (no trajectory kept in memory).

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 #include <string_view>
 
 namespace evogait::sim {
@@ -16,6 +17,12 @@ struct PhysicsOptions {
   double foot_friction = 0.8;       // Coulomb coefficient sole-ground
   double body_friction = 0.5;       // other robot parts against the ground
   double gravity_mps2 = 9.81;
+  // Perturbations used by robustness conditions (conditions.h); the defaults are none.
+  double slope_deg = 0.0;              // ground inclined about y: > 0 uphill along +x
+  std::vector<double> body_mass_scale;  // per simulated body (empty: all 1)
+  double push_impulse_n_s = 0.0;       // horizontal impulse on the torso...
+  double push_direction_rad = 0.0;     // ...in this world direction (0 = +x)...
+  double push_time_s = 0.0;            // ...applied over one control tick at this gait time
 };
 
 // Joint servos like the Nao's: a position target held between control ticks, and inside every
@@ -30,6 +37,7 @@ struct ServoOptions {
 enum class FitnessPreset {
   kPaper,     // speed combined with lineality and stability by weights; fallen -> 0
   kOriginal,  // the original authors' formula: sqrt(d^3/t) * sqrt(1/deviation) * directionality
+  kUpright,   // "paper", plus credit for time upright so that falling later scores more
 };
 
 struct FitnessOptions {
@@ -38,6 +46,8 @@ struct FitnessOptions {
   double speed_weight = 1.0;           // per m/s
   double lineality_weight = 2.0;       // per m of final lateral deviation
   double stability_weight = 2.0;       // per m of mean lateral deviation
+  double upright_credit = 0.01;        // kUpright: added x (time upright / duration)
+  double slip_weight = 0.0;            // divides by (1 + slip_weight * foot slip / speed)
 };
 
 struct TrialOptions {

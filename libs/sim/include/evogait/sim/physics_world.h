@@ -6,6 +6,7 @@
 // step of exactly time_step_s). Targets are set by the caller at the control rate.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -38,6 +39,13 @@ class PhysicsWorld {
   gait::LegTargets JointAngles() const;
   // Lowest sole corner height of both feet (m).
   double LowestSoleCornerZ() const;
+  // The four bottom corners of each sole in the world: left, right.
+  struct SoleState {
+    std::array<Eigen::Vector3d, 4> corners_m;
+  };
+  std::array<SoleState, 2> Soles() const;
+  // A horizontal force (N, world frame) on the torso during the following steps until changed.
+  void SetTorsoForce(double fx_n, double fy_n);
 
  private:
   struct Impl;

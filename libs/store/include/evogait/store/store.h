@@ -43,6 +43,8 @@ struct EvaluationRow {
   bool fell = false;
   double fall_time_s = -1, gait_time_s = 0, max_tilt_deg = 0, min_torso_height_m = 0;
   double fitness = 0, sim_time_s = 0, wall_time_s = 0;
+  double foot_slip_mps = 0, flight_share = 0;
+  std::string conditions_json;  // empty for one nominal trial
   std::string worker;
   std::string created_at;
 };

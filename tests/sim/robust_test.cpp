@@ -1,0 +1,168 @@
+#include "evogait/sim/robust.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "evogait/common/error.h"
+#include "sim_test_util.h"
+
+namespace evogait::sim {
+
+// The sampler is seeded: same seed same conditions, other seed other conditions.
+TEST(Conditions, SamplerIsSeeded) {
+  const ConditionRanges r;
+  const auto a = SampleConditions(r, 8, 42, ConditionStream::kEvolution, 11, 10.0);
+  const auto b = SampleConditions(r, 8, 42, ConditionStream::kEvolution, 11, 10.0);
+  const auto c = SampleConditions(r, 8, 43, ConditionStream::kEvolution, 11, 10.0);
+  ASSERT_EQ(a.size(), 8u);
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(ToJson(a[i]), ToJson(b[i]));
+  EXPECT_NE(ToJson(a[0]), ToJson(c[0]));
+  EXPECT_NE(ToJson(a[0]), ToJson(a[1]));
+}
+
+// Every sampled value lies in its range, and the discrete choices all occur.
+TEST(Conditions, SamplesStayInRange) {
+  const ConditionRanges r;
+  std::set<double> steps;
+  std::set<int> iterations;
+  for (const auto& c : SampleConditions(r, 400, 7, ConditionStream::kEvolution, 11, 10.0)) {
+    steps.insert(c.time_step_s);
+    iterations.insert(c.solver_iterations);
+    EXPECT_GE(c.foot_friction, 0.6);
+    EXPECT_LE(c.foot_friction, 1.0);
+    EXPECT_GE(c.servo_gain_scale, 0.7);
+    EXPECT_LE(c.servo_gain_scale, 1.3);
+    ASSERT_EQ(c.body_mass_scale.size(), 11u);
+    for (double m : c.body_mass_scale) {
+      EXPECT_GE(m, 0.9);
+      EXPECT_LE(m, 1.1);
+    }
+    EXPECT_GE(c.push_impulse_n_s, 0.0);
+    EXPECT_LE(c.push_impulse_n_s, 1.0);
+    EXPECT_GE(c.push_time_s, 2.0);
+    EXPECT_LE(c.push_time_s, 9.0);
+    EXPECT_LE(std::fabs(c.slope_deg), 2.0);
+  }
+  EXPECT_EQ(steps, (std::set<double>{0.001, 0.002}));
+  EXPECT_EQ(iterations, (std::set<int>{10, 20}));
+}
+
+// Validation conditions never come from the seeds the evolution uses: over a thousand trial
+// seeds and a thousand validation seeds, no condition seed is shared.
+TEST(Conditions, ValidationNeverReusesEvolutionSeeds) {
+  std::set<std::uint64_t> evolution;
+  for (std::uint64_t s = 0; s < 1000; ++s)
+    for (int i = 0; i < 8; ++i) evolution.insert(ConditionSeed(s, ConditionStream::kEvolution, i));
+  for (std::uint64_t s = 0; s < 1000; ++s)
+    for (int i = 0; i < 50; ++i) EXPECT_EQ(evolution.count(ConditionSeed(s, ConditionStream::kValidation, i)), 0u);
+}
+
+// Apply sets the condition's physics and scales the nominal servo gain.
+TEST(Conditions, ApplySetsTheTrialOptions) {
+  TrialOptions base;
+  base.servo.position_gain_per_s = 40.0;
+  Condition c;
+  c.time_step_s = 0.001;
+  c.solver_iterations = 20;
+  c.foot_friction = 0.65;
+  c.servo_gain_scale = 1.25;
+  c.slope_deg = -1.5;
+  c.push_impulse_n_s = 0.5;
+  const TrialOptions o = Apply(base, c);
+  EXPECT_EQ(o.physics.time_step_s, 0.001);
+  EXPECT_EQ(o.physics.solver_iterations, 20);
+  EXPECT_EQ(o.physics.foot_friction, 0.65);
+  EXPECT_EQ(o.servo.position_gain_per_s, 50.0);
+  EXPECT_EQ(o.physics.slope_deg, -1.5);
+  EXPECT_EQ(o.physics.push_impulse_n_s, 0.5);
+  EXPECT_NO_THROW(Validate(o));
+}
+
+// Worst case is the minimum; mean minus k standard deviations, floored at zero.
+TEST(Aggregate, WorstAndMeanMinusKStd) {
+  const std::vector<double> f = {0.3, 0.1, 0.2};
+  EXPECT_EQ(AggregateFitness(f, Aggregate::kWorst, 1.0), 0.1);
+  const double sd = std::sqrt((0.01 + 0.01 + 0.0) / 3.0);
+  EXPECT_NEAR(AggregateFitness(f, Aggregate::kMeanMinusKStd, 1.0), 0.2 - sd, 1e-12);
+  EXPECT_NEAR(AggregateFitness(f, Aggregate::kMeanMinusKStd, 0.0), 0.2, 1e-12);
+  EXPECT_EQ(AggregateFitness({0.0, 1.0}, Aggregate::kMeanMinusKStd, 5.0), 0.0);
+  EXPECT_EQ(AggregateFitness({}, Aggregate::kWorst, 1.0), 0.0);
+}
+
+// Robust options parse from JSON and reject bad values by name.
+TEST(RobustOptions, JsonAndErrors) {
+  const auto r = RobustOptionsFromJson(nlohmann::json::parse(R"({"conditions": 4, "aggregate": "mean_minus_k_std",
+    "k": 0.5, "ranges": {"time_steps_s": [0.002], "push_max_n_s": 0}})"), "robust");
+  EXPECT_EQ(r.conditions, 4);
+  EXPECT_EQ(r.aggregate, Aggregate::kMeanMinusKStd);
+  EXPECT_EQ(r.ranges.time_steps_s, std::vector<double>{0.002});
+  EXPECT_EQ(RobustOptionsFromJson(ToJson(r), "robust").k, 0.5);
+  try {
+    RobustOptionsFromJson(nlohmann::json::parse(R"({"aggregate": "median"})"), "robust");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("robust.aggregate"), std::string::npos);
+  }
+  EXPECT_THROW(RobustOptionsFromJson(nlohmann::json::parse(R"({"ranges": {"mass_spread": 0.9}})"), "robust"), Error);
+}
+
+// A robust evaluation runs one trial per condition; its fitness is the aggregate and its
+// indicators are the worst condition's. It is deterministic.
+TEST(EvaluateGenome, AggregatesConditions) {
+  TrialOptions o;
+  o.duration_s = 3.0;
+  o.seed = 5;
+  RobustOptions r;
+  r.conditions = 3;
+  const auto e = EvaluateGenome(*Nao(), GenomeFile("walking.json"), o, r);
+  ASSERT_EQ(e.results.size(), 3u);
+  double worst = 1e9;
+  for (const auto& t : e.results) worst = std::min(worst, t.fitness);
+  EXPECT_EQ(e.summary.fitness, worst);
+  EXPECT_EQ(e.ConditionsJson().size(), 3u);
+  EXPECT_EQ(EvaluateGenome(*Nao(), GenomeFile("walking.json"), o, r).summary.fitness, e.summary.fitness);
+  // Different conditions really change the trials.
+  EXPECT_NE(e.results[0].indicators.distance_m, e.results[1].indicators.distance_m);
+  r.conditions = 0;
+  EXPECT_TRUE(EvaluateGenome(*Nao(), GenomeFile("walking.json"), o, r).results.empty());
+}
+
+// A strong push knocks the standing robot over; a slope makes it drift downhill.
+TEST(Perturbations, PushAndSlopeAct) {
+  TrialOptions o;
+  o.duration_s = 3.0;
+  const auto stand = GenomeFile("standing.json");
+  EXPECT_FALSE(EvaluateGait(*Nao(), stand, o).indicators.fell);
+  TrialOptions pushed = o;
+  pushed.physics.push_impulse_n_s = 8.0;
+  pushed.physics.push_time_s = 1.0;
+  EXPECT_TRUE(EvaluateGait(*Nao(), stand, pushed).indicators.fell);
+  TrialOptions slope = o;
+  slope.physics.slope_deg = 8.0;  // uphill along +x: gravity pulls towards -x
+  slope.physics.foot_friction = 0.05;
+  EXPECT_LT(EvaluateGait(*Nao(), stand, slope).indicators.distance_m, -0.01);
+}
+
+// Validation reports survival and distributions over fresh conditions.
+TEST(ValidateGenome, ReportsSurvivalAndDistributions) {
+  TrialOptions o;
+  o.duration_s = 3.0;
+  const auto j = ValidateGenome(*Nao(), GenomeFile("walking.json"), o, ConditionRanges{}, 4, 9);
+  EXPECT_EQ(j["conditions"], 4);
+  EXPECT_GE(j["survival_rate"].get<double>(), 0.0);
+  EXPECT_LE(j["survival_rate"].get<double>(), 1.0);
+  EXPECT_LE(j["speed_mps"]["p10"].get<double>(), j["speed_mps"]["median"].get<double>());
+  EXPECT_EQ(j["per_condition"].size(), 4u);
+  EXPECT_TRUE(j.contains("foot_slip_per_speed"));
+  EXPECT_THROW(ValidateGenome(*Nao(), GenomeFile("walking.json"), o, ConditionRanges{}, 0, 9), Error);
+}
+
+// Quantiles interpolate linearly.
+TEST(Quantile, Interpolates) {
+  EXPECT_EQ(Quantile({3, 1, 2}, 0.5), 2.0);
+  EXPECT_NEAR(Quantile({0, 10}, 0.1), 1.0, 1e-12);
+  EXPECT_EQ(Quantile({}, 0.5), 0.0);
+}
+
+}  // namespace evogait::sim
