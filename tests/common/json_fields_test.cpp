@@ -45,6 +45,21 @@ TEST(JsonFields, ReadOptionalIntRejectsFractions) {
   EXPECT_EQ(v, 4);
 }
 
+// Number and integer arrays: elements checked, absent keys leave the value alone.
+TEST(JsonFields, ArraysAreChecked) {
+  const auto j = nlohmann::json::parse(R"({"d": [0.5, 2], "i": [10, 20], "bad": [1, "x"], "f": [1.5]})");
+  std::vector<double> d = {9};
+  std::vector<int> i;
+  ReadOptionalNumberArray(j, "d", "p", d);
+  EXPECT_EQ(d, (std::vector<double>{0.5, 2.0}));
+  ReadOptionalIntArray(j, "i", "p", i);
+  EXPECT_EQ(i, (std::vector<int>{10, 20}));
+  EXPECT_EQ(MessageOf([&] { ReadOptionalNumberArray(j, "bad", "p", d); }), "p.bad: expected an array of numbers");
+  EXPECT_EQ(MessageOf([&] { ReadOptionalIntArray(j, "f", "p", i); }), "p.f: expected an array of integers");
+  ReadOptionalNumberArray(j, "absent", "p", d);
+  EXPECT_EQ(d.size(), 2u);
+}
+
 // Malformed text becomes an invalid-argument error naming what was parsed.
 TEST(JsonFields, ParseJsonReportsMalformedInput) {
   EXPECT_NE(MessageOf([] { ParseJson("{\"a\": ", "genome g.json"); }).find("genome g.json: malformed JSON"),

@@ -75,6 +75,34 @@ void ReadOptionalString(const nlohmann::json& j, std::string_view key, std::stri
   out = it->get<std::string>();
 }
 
+void ReadOptionalNumberArray(const nlohmann::json& j, std::string_view key, std::string_view path,
+                             std::vector<double>& out) {
+  auto it = j.find(std::string(key));
+  if (it == j.end()) return;
+  const std::string name = JoinPath(path, key);
+  if (!it->is_array()) ThrowInvalid(name + ": expected an array of numbers");
+  std::vector<double> v;
+  for (const auto& e : *it) {
+    if (!e.is_number() || !std::isfinite(e.get<double>())) ThrowInvalid(name + ": expected an array of numbers");
+    v.push_back(e.get<double>());
+  }
+  out = std::move(v);
+}
+
+void ReadOptionalIntArray(const nlohmann::json& j, std::string_view key, std::string_view path,
+                          std::vector<int>& out) {
+  auto it = j.find(std::string(key));
+  if (it == j.end()) return;
+  const std::string name = JoinPath(path, key);
+  if (!it->is_array()) ThrowInvalid(name + ": expected an array of integers");
+  std::vector<int> v;
+  for (const auto& e : *it) {
+    if (!e.is_number_integer()) ThrowInvalid(name + ": expected an array of integers");
+    v.push_back(e.get<int>());
+  }
+  out = std::move(v);
+}
+
 nlohmann::json ParseJson(std::string_view text, std::string_view what) {
   try {
     return nlohmann::json::parse(text);

@@ -133,15 +133,7 @@ TrialOptions TrialOptionsFromJson(const nlohmann::json& j, std::string_view path
     ReadOptionalNumber(pj, "push_impulse_n_s", p, o.physics.push_impulse_n_s);
     ReadOptionalNumber(pj, "push_direction_rad", p, o.physics.push_direction_rad);
     ReadOptionalNumber(pj, "push_time_s", p, o.physics.push_time_s);
-    if (pj.contains("body_mass_scale")) {
-      const auto& a = pj["body_mass_scale"];
-      if (!a.is_array()) ThrowInvalid(JoinPath(p, "body_mass_scale") + ": expected an array of numbers");
-      o.physics.body_mass_scale.clear();
-      for (const auto& v : a) {
-        if (!v.is_number()) ThrowInvalid(JoinPath(p, "body_mass_scale") + ": expected an array of numbers");
-        o.physics.body_mass_scale.push_back(v.get<double>());
-      }
-    }
+    ReadOptionalNumberArray(pj, "body_mass_scale", p, o.physics.body_mass_scale);
   }
   if (j.contains("servo")) {
     const std::string p = JoinPath(path, "servo");

@@ -123,22 +123,8 @@ RobustOptions RobustOptionsFromJson(const nlohmann::json& j, std::string_view pa
     const auto& rj = j["ranges"];
     RequireObjectWithKeys(rj, rp, {"time_steps_s", "solver_iterations", "foot_friction_min", "foot_friction_max",
                                    "mass_spread", "servo_gain_spread", "push_max_n_s", "slope_max_deg"});
-    if (rj.contains("time_steps_s")) {
-      r.ranges.time_steps_s.clear();
-      if (!rj["time_steps_s"].is_array()) ThrowInvalid(JoinPath(rp, "time_steps_s") + ": expected an array");
-      for (const auto& v : rj["time_steps_s"]) {
-        if (!v.is_number()) ThrowInvalid(JoinPath(rp, "time_steps_s") + ": expected numbers");
-        r.ranges.time_steps_s.push_back(v.get<double>());
-      }
-    }
-    if (rj.contains("solver_iterations")) {
-      r.ranges.solver_iterations.clear();
-      if (!rj["solver_iterations"].is_array()) ThrowInvalid(JoinPath(rp, "solver_iterations") + ": expected an array");
-      for (const auto& v : rj["solver_iterations"]) {
-        if (!v.is_number_integer()) ThrowInvalid(JoinPath(rp, "solver_iterations") + ": expected integers");
-        r.ranges.solver_iterations.push_back(v.get<int>());
-      }
-    }
+    ReadOptionalNumberArray(rj, "time_steps_s", rp, r.ranges.time_steps_s);
+    ReadOptionalIntArray(rj, "solver_iterations", rp, r.ranges.solver_iterations);
     ReadOptionalNumber(rj, "foot_friction_min", rp, r.ranges.foot_friction_min);
     ReadOptionalNumber(rj, "foot_friction_max", rp, r.ranges.foot_friction_max);
     ReadOptionalNumber(rj, "mass_spread", rp, r.ranges.mass_spread);

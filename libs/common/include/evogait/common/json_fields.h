@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace evogait {
 
@@ -24,6 +25,12 @@ void ReadOptionalBool(const nlohmann::json& j, std::string_view key, std::string
                       bool& out);
 void ReadOptionalString(const nlohmann::json& j, std::string_view key, std::string_view path,
                         std::string& out);
+
+// Arrays: every element must be a number (an integer for the int form). Absent: unchanged.
+void ReadOptionalNumberArray(const nlohmann::json& j, std::string_view key, std::string_view path,
+                             std::vector<double>& out);
+void ReadOptionalIntArray(const nlohmann::json& j, std::string_view key, std::string_view path,
+                          std::vector<int>& out);
 
 // Joins a parent path and a key: JoinPath("", "ga") == "ga", JoinPath("ga", "x") == "ga.x".
 std::string JoinPath(std::string_view parent, std::string_view key);
