@@ -28,6 +28,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cache="${EVOGAIT_DOCKER_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/evogait-docker}"
 network="${EVOGAIT_DOCKER_NETWORK:-auto}"
+network_why="EVOGAIT_DOCKER_NETWORK=$network"
 simulators="${EVOGAIT_DOCKER_SIMULATORS:-2}"
 timeout_s="${EVOGAIT_DOCKER_TIMEOUT:-600}"
 discovery="${EVOGAIT_DOCKER_DISCOVERY:-0}"
@@ -281,14 +282,16 @@ if [ "$network" = auto ]; then
     network=bridge
   else
     network=host
+    network_why="this engine cannot run containers on a bridge network"
   fi
   docker network rm "$probe_network" >/dev/null 2>&1 || true
   probe_network=""
 fi
 compose_files=(-f "$root/docker/compose.yaml")
+gateway_service=gateway
 case "$network" in
   bridge) ;;
-  host) compose_files+=(-f "$root/docker/compose.host.yaml") ;;
+  host) compose_files+=(-f "$root/docker/compose.host.yaml"); gateway_service=gateway-host ;;
   *) fail "EVOGAIT_DOCKER_NETWORK=$network: use auto, bridge or host" ;;
 esac
 
@@ -316,7 +319,7 @@ else
   dds="lan.xml (UDP, multicast discovery)"
 fi
 if [ "$network" = host ]; then
-  log "network: HOST networking (docker/compose.host.yaml): this engine cannot run containers on a bridge network (or EVOGAIT_DOCKER_NETWORK=host); DDS: $dds"
+  log "network: HOST networking (docker/compose.host.yaml; $network_why); DDS: $dds"
 else
   log "network: a compose bridge network; DDS: $dds"
 fi
@@ -379,7 +382,7 @@ else
   log "volume $volume: not readable from here (remote engine?); checked through the API only"
 fi
 
-gw=$(compose ps -q gateway)
+gw=$(compose ps -q "$gateway_service")
 health=""
 for _ in $(seq 60); do
   health=$(docker inspect -f '{{.State.Health.Status}}' "$gw" 2>/dev/null || true)
@@ -388,13 +391,14 @@ for _ in $(seq 60); do
 done
 [ "$health" = healthy ] || fail "gateway container health: $health"
 if [ "$discovery" = 1 ]; then
-  compose logs --no-color gateway 2>&1 | grep -q "discovery server $EVOGAIT_DISCOVERY_SERVER ->" ||
-    fail "the gateway did not resolve the discovery server"
-  log "discovery server: $(compose logs --no-color gateway 2>&1 | grep -o "discovery server $EVOGAIT_DISCOVERY_SERVER -> [0-9.:]*" | head -n 1)"
+  resolved=$(compose logs --no-color "$gateway_service" 2>&1 |
+    grep -o "discovery server $EVOGAIT_DISCOVERY_SERVER -> [0-9.:]*" | head -n 1 || true)
+  [ -n "$resolved" ] || fail "the gateway's entrypoint did not resolve the discovery server"
+  log "gateway entrypoint: $resolved"
 fi
 users=$(for c in $(compose ps -q); do docker exec "$c" id -un; done | sort | uniq -c | tr -s ' ' | tr '\n' ' ')
 log "gateway container: $health; users in the containers: $users"
 [[ $users != *root* ]] || fail "a container runs as root"
 
-log "PASS: images built, stack up on $network networking (DDS: ${dds%% *}), experiment $id completed with 12 stored evaluations"
+log "PASS: images built, stack up on $network networking (DDS: ${dds%%[ ,]*}), experiment $id completed with 12 stored evaluations"
 exit 0
