@@ -7,5 +7,5 @@ target_include_directories(evogait_dispatcher PUBLIC .)
 evogait_target_defaults(evogait_dispatcher)
 
 add_executable(evogait-evolution evolution_main.cpp evolution_app.cpp)
-target_link_libraries(evogait-evolution PRIVATE evogait_dispatcher evogait_dds CLI11::CLI11)
+target_link_libraries(evogait-evolution PRIVATE evogait_dispatcher evogait_dds evogait_service CLI11::CLI11)
 evogait_target_defaults(evogait-evolution)

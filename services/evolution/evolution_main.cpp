@@ -2,19 +2,9 @@
 //   evogait-evolution --db FILE.sqlite [--poll S] [--worker-timeout S]
 // DDS transports and discovery come from FASTRTPS_DEFAULT_PROFILES_FILE (config/dds/*.xml).
 #include <CLI/CLI.hpp>
-#include <atomic>
-#include <csignal>
-#include <iostream>
 
-#include "evogait/common/error.h"
+#include "evogait/service/run_app.h"
 #include "evolution_app.h"
-
-namespace {
-std::atomic<evogait::evolution::EvolutionApp*> g_app{nullptr};
-void OnSignal(int) {
-  if (auto* app = g_app.load()) app->Stop();
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App cli{"evogait-evolution: runs experiments on the simulator workers of the DDS domain"};
@@ -25,19 +15,6 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.5, 600.0))
       ->capture_default_str();
   CLI11_PARSE(cli, argc, argv);
-  try {
-    evogait::evolution::EvolutionApp app(config);
-    g_app = &app;
-    std::signal(SIGINT, OnSignal);
-    std::signal(SIGTERM, OnSignal);
-    app.Run();
-    g_app = nullptr;
-    return 0;
-  } catch (const evogait::Error& e) {
-    std::cerr << "evogait-evolution: " << e.what() << "\n";
-    return e.code() == evogait::ErrorCode::kInvalidArgument ? 2 : 1;
-  } catch (const std::exception& e) {
-    std::cerr << "evogait-evolution: unexpected error: " << e.what() << "\n";
-    return 1;
-  }
+  return evogait::service::RunApp<evogait::evolution::EvolutionApp>(
+      "evogait-evolution", [&] { return std::make_unique<evogait::evolution::EvolutionApp>(config); });
 }
