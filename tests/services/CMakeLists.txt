@@ -8,4 +8,4 @@ add_dependencies(evolve_cli_tests evogait-evolve evogait-sim)
 
 evogait_add_test(distributed_tests SOURCES distributed_test.cpp LIBS evogait_experiment)
 target_compile_definitions(distributed_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")
-add_dependencies(distributed_tests evogait-evolution evogait-simulator)
+add_dependencies(distributed_tests evogait-evolution evogait-simulator evogait-gateway)

@@ -162,4 +162,18 @@ TEST_F(Distributed, ExperimentsShareTheWorkers) {
   ExpectExactlyOnce(second, 18);
 }
 
+// SIGTERM stops every service cleanly (exit 0) while they exchange heartbeats; no listener
+// runs after its reader is gone.
+TEST_F(Distributed, ServicesStopCleanlyOnSigterm) {
+  for (int round = 0; round < 3; ++round) {
+    ServiceProcess evolution("evogait-evolution", {"--db", db_, "--poll", "0.2"}, Log("evolution"));
+    ServiceProcess worker("evogait-simulator", {"--threads", "1", "--id", "w" + std::to_string(round)}, Log("worker"));
+    ServiceProcess gateway("evogait-gateway", {"--db", db_, "--port", "0"}, Log("gateway"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(700 + 300 * round));
+    EXPECT_EQ(evolution.Terminate(), 0);
+    EXPECT_EQ(worker.Terminate(), 0);
+    EXPECT_EQ(gateway.Terminate(), 0);
+  }
+}
+
 }  // namespace

@@ -104,9 +104,17 @@ template <typename T, typename P>
 class Reader : public eprosima::fastdds::dds::DataReaderListener {
  public:
   using Callback = std::function<void(const T&, const eprosima::fastdds::dds::SampleInfo&)>;
-  Reader(Participant& p, const std::string& topic, QosClass qos, Callback cb) : callback_(std::move(cb)) {
+  Reader(Participant& p, const std::string& topic, QosClass qos, Callback cb)
+      : callback_(std::move(cb)), subscriber_(p.subscriber()) {
     reader_ = p.CreateReader(p.TopicFor<P>(topic), qos, this);
   }
+  // The DataReader goes first: its listener (this object) must not be called once destroyed.
+  ~Reader() override {
+    reader_->set_listener(nullptr);
+    subscriber_->delete_datareader(reader_);
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
@@ -122,6 +130,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
 
  private:
   Callback callback_;
+  eprosima::fastdds::dds::Subscriber* subscriber_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
 
