@@ -145,6 +145,25 @@ TEST(Runner, RepeatedGenomesComeFromTheCache) {
   EXPECT_GE(cached, 2);  // the two elites of generations 1 and 2
 }
 
+// Under robust scoring elites are tried again under fresh conditions: nothing comes from the cache.
+TEST(Runner, RobustScoringRetestsElites) {
+  TempDir dir;
+  auto s = store::Store::Open(dir.File("e.sqlite"));
+  auto c = Small("ga");
+  c.population_size = 4;
+  c.generations = 2;
+  c.robust.conditions = 2;
+  const auto id = Submit(*s, c);
+  LocalEvaluator ev(Nao(), 2, "test");
+  RunExperiment(*s, id, ev);
+  const auto rows = All(*s, id);
+  ASSERT_EQ(rows.size(), 8u);
+  for (const auto& r : rows) {
+    EXPECT_NE(r.worker, "cache");
+    EXPECT_FALSE(r.conditions_json.empty());
+  }
+}
+
 // A stored row that contradicts the replay fails the experiment instead of mixing two runs.
 TEST(Runner, ContradictingStoredRowsFailTheExperiment) {
   TempDir dir;

@@ -128,10 +128,12 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
       job.options = config.trial;
       job.robust = config.robust;
       job.options.seed = TrialSeed(config.seed, g, static_cast<int>(k));
-      // Identical genome and options give identical results: reuse what is stored. (The trial
-      // seed only matters with start noise, so reuse is exact only without it.)
+      // Identical genome and options give identical results: reuse what is stored. Only when
+      // the trial seed does not matter: with start noise or robust conditions each individual's
+      // seed draws new perturbations, and a re-asked elite must face them afresh.
+      const bool seed_free = config.trial.start_noise_deg == 0.0 && config.robust.conditions == 0;
       auto hit = known.find(v);
-      if (hit != known.end() && config.trial.start_noise_deg == 0.0) {
+      if (hit != known.end() && seed_free) {
         store::EvaluationRow copy = hit->second;
         copy.generation = g;
         copy.individual = job.individual;

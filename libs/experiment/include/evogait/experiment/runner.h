@@ -10,7 +10,9 @@
 // as a run never interrupted.
 //
 // A genome the experiment has already evaluated (an elite, a duplicate) is not simulated again:
-// its stored indicators are copied into a new row with worker "cache".
+// its stored indicators are copied into a new row with worker "cache". Not under robust
+// scoring or start noise, where every individual's seed draws new conditions: there an elite
+// is re-tested under fresh conditions every generation.
 #pragma once
 
 #include <cstdint>
