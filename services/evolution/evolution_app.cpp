@@ -108,7 +108,7 @@ double EvolutionApp::Now() {
 }
 
 EvolutionApp::EvolutionApp(EvolutionConfig config) : config_(std::move(config)), dispatcher_(config_.dispatcher) {
-  store::Store::Open(config_.db_path);  // create and migrate before anything else
+  scan_store_ = store::Store::Open(config_.db_path);  // creates and migrates before anything else
   dds_ = std::make_unique<Dds>();
   dds_->results = std::make_unique<dds::Reader<msg::EvaluationResult, msg::EvaluationResultPubSubType>>(
       dds_->participant, dds::topics::kEvaluationResult, dds::QosClass::kReliable,
@@ -253,10 +253,11 @@ void EvolutionApp::StartExperiment(std::int64_t id) {
 void EvolutionApp::ScanDatabase() {
   std::vector<std::int64_t> ids;
   try {
-    auto store = store::Store::Open(config_.db_path);
-    ids = store->ExperimentsWithStatus({"queued", "running"});
+    if (!scan_store_) scan_store_ = store::Store::Open(config_.db_path);
+    ids = scan_store_->ExperimentsWithStatus({"queued", "running"});
   } catch (const std::exception& e) {
     std::cerr << "evogait-evolution: database scan failed: " << e.what() << "\n";
+    scan_store_.reset();  // reopen on the next scan
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);

@@ -20,6 +20,7 @@
 
 #include "dispatcher.h"
 #include "evogait/experiment/evaluator.h"
+#include "evogait/store/store.h"
 
 namespace evogait::evolution {
 
@@ -49,6 +50,7 @@ class EvolutionApp {
   static double Now();
 
   EvolutionConfig config_;
+  std::unique_ptr<store::Store> scan_store_;  // the main loop's connection (scans only)
   std::unique_ptr<Dds> dds_;
   std::mutex mutex_;  // guards dispatcher_, jobs_, runs_
   Dispatcher dispatcher_;

@@ -24,5 +24,5 @@ evogait_target_defaults(evogait_gateway)
 
 # The executable: the HTTP layer above wired to the DDS farm.
 add_executable(evogait-gateway gateway_main.cpp dds_farm.cpp)
-target_link_libraries(evogait-gateway PRIVATE evogait_gateway evogait_dds CLI11::CLI11)
+target_link_libraries(evogait-gateway PRIVATE evogait_gateway evogait_dds evogait_service CLI11::CLI11)
 evogait_target_defaults(evogait-gateway)

@@ -7,18 +7,36 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <thread>
 
 #include "api.h"
 #include "dds_farm.h"
-#include "evogait/common/error.h"
+#include "evogait/service/run_app.h"
 
 namespace {
-std::atomic<bool> g_stop{false};
-void OnSignal(int) { g_stop = true; }
+
+// The gateway and its farm as an App for service::RunApp: serves until stopped.
+class GatewayApp {
+ public:
+  GatewayApp(const evogait::gateway::GatewayOptions& options, std::unique_ptr<evogait::gateway::Farm> farm)
+      : farm_(std::move(farm)), gateway_(options, *farm_), bind_(options.bind_address) {}
+  void Run() {
+    gateway_.Start();
+    std::cerr << "evogait-gateway: listening on http://" << bind_ << ":" << gateway_.port() << "/api/v1\n";
+    while (!stop_) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    gateway_.Stop();
+  }
+  void Stop() { stop_ = true; }
+
+ private:
+  std::unique_ptr<evogait::gateway::Farm> farm_;
+  evogait::gateway::Gateway gateway_;
+  std::string bind_;
+  std::atomic<bool> stop_{false};
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -38,7 +56,7 @@ int main(int argc, char** argv) {
     std::cerr << "evogait-gateway: warning: bound to " << options.bind_address
               << " without a bearer token; anyone who can reach it can submit experiments (use --token)\n";
   }
-  try {
+  return evogait::service::RunApp<GatewayApp>("evogait-gateway", [&] {
     std::unique_ptr<evogait::gateway::Farm> farm;
     if (local_threads > 0) {
       farm = std::make_unique<evogait::gateway::LocalFarm>(
@@ -46,19 +64,6 @@ int main(int argc, char** argv) {
     } else {
       farm = std::make_unique<evogait::gateway::DdsFarm>();
     }
-    evogait::gateway::Gateway gateway(options, *farm);
-    gateway.Start();
-    std::signal(SIGINT, OnSignal);
-    std::signal(SIGTERM, OnSignal);
-    std::cerr << "evogait-gateway: listening on http://" << options.bind_address << ":" << gateway.port() << "/api/v1\n";
-    while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    gateway.Stop();
-    return 0;
-  } catch (const evogait::Error& e) {
-    std::cerr << "evogait-gateway: " << e.what() << "\n";
-    return e.code() == evogait::ErrorCode::kInvalidArgument ? 2 : 1;
-  } catch (const std::exception& e) {
-    std::cerr << "evogait-gateway: unexpected error: " << e.what() << "\n";
-    return 1;
-  }
+    return std::make_unique<GatewayApp>(options, std::move(farm));
+  });
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "evogait/common/error.h"
+#include "evogait/common/hash.h"
 #include "evogait/common/json_fields.h"
 
 namespace evogait::experiment {
@@ -29,12 +30,8 @@ gait::Genome StanceGenome() {
 }
 
 std::uint64_t TrialSeed(std::uint64_t experiment_seed, int generation, int individual) {
-  std::uint64_t z = experiment_seed ^ (static_cast<std::uint64_t>(generation) << 32) ^
-                    static_cast<std::uint64_t>(static_cast<std::uint32_t>(individual));
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
+  return SplitMix64(experiment_seed ^ (static_cast<std::uint64_t>(generation) << 32) ^
+                    static_cast<std::uint64_t>(static_cast<std::uint32_t>(individual)));
 }
 
 void Validate(const ExperimentConfig& c) {

@@ -84,6 +84,7 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
   }
   store.SetStatus(id, "running");
   auto optimizer = MakeOptimizer(config);
+  const evolve::SearchSpace space = MakeSearchSpace(config);
   std::map<GeneKey, store::EvaluationRow> known;  // every genome evaluated so far
   Progress progress;
   progress.generations = config.generations;
@@ -166,7 +167,7 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
       progress.best_fitness = std::max(progress.best_fitness, rows[k]->fitness);
     }
     optimizer->Tell(points, fitness);
-    const auto stats = evolve::Summarise(MakeSearchSpace(config), g, points, fitness);
+    const auto stats = evolve::Summarise(space, g, points, fitness);
     store.InsertGeneration({id, g, stats.best, stats.mean, stats.worst, stats.diversity,
                             static_cast<int>(points.size()), ""});
     report();

@@ -6,19 +6,13 @@
 #include <random>
 
 #include "evogait/common/error.h"
+#include "evogait/common/hash.h"
 #include "evogait/common/json_fields.h"
 #include "evogait/sim/fitness.h"
 #include "evogait/sim/trial_json.h"
 
 namespace evogait::sim {
 namespace {
-
-std::uint64_t SplitMix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 // Portable uniform in [0, 1) from the raw 64-bit output.
 double U01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
@@ -27,7 +21,7 @@ double Uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - l
 }  // namespace
 
 std::uint64_t ConditionSeed(std::uint64_t seed, ConditionStream stream, int index) {
-  return SplitMix(SplitMix(seed ^ static_cast<std::uint64_t>(stream)) + static_cast<std::uint64_t>(index));
+  return SplitMix64(SplitMix64(seed ^ static_cast<std::uint64_t>(stream)) + static_cast<std::uint64_t>(index));
 }
 
 std::vector<Condition> SampleConditions(const ConditionRanges& r, int n, std::uint64_t seed, ConditionStream stream,

@@ -246,12 +246,12 @@ std::int64_t Store::CountExperiments(const std::string& status) const {
 
 std::vector<std::int64_t> Store::ExperimentsWithStatus(const std::vector<std::string>& statuses) const {
   std::vector<std::int64_t> out;
-  Stmt s(impl_->db, "SELECT id, status FROM experiments ORDER BY id");
-  while (s.Step()) {
-    const std::string st = s.Text(1);
-    for (const auto& want : statuses)
-      if (st == want) out.push_back(s.Int(0));
-  }
+  if (statuses.empty()) return out;
+  std::string in = "?";
+  for (std::size_t i = 1; i < statuses.size(); ++i) in += ", ?";
+  Stmt s(impl_->db, "SELECT id FROM experiments WHERE status IN (" + in + ") ORDER BY id");
+  for (std::size_t i = 0; i < statuses.size(); ++i) s.Bind(static_cast<int>(i) + 1, statuses[i]);
+  while (s.Step()) out.push_back(s.Int(0));
   return out;
 }
 

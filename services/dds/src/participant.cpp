@@ -15,55 +15,48 @@ std::string ProfileName(QosClass q, bool writer) {
   return std::string(base) + (writer ? "writer" : "reader");
 }
 
-// The same QoS as the XML profiles, for processes started without a profile file.
-DataWriterQos CodedWriterQos(QosClass q) {
-  DataWriterQos w = DATAWRITER_QOS_DEFAULT;
-  w.reliability().kind = RELIABLE_RELIABILITY_QOS;
-  w.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000);
-  if (q == QosClass::kReliable) {
-    w.history().kind = KEEP_ALL_HISTORY_QOS;
-    w.resource_limits().max_samples = 2048;
-    w.resource_limits().max_instances = 2048;
-    w.resource_limits().max_samples_per_instance = 1;
-    w.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(1, 0);
-  } else if (q == QosClass::kState) {
-    w.history().kind = KEEP_LAST_HISTORY_QOS;
-    w.history().depth = 1;
-    w.resource_limits().max_samples = 256;
-    w.resource_limits().max_instances = 256;
-    w.resource_limits().max_samples_per_instance = 1;
-    w.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
-    w.liveliness().kind = AUTOMATIC_LIVELINESS_QOS;
-    w.liveliness().lease_duration = eprosima::fastrtps::Duration_t(3, 0);
-    w.liveliness().announcement_period = eprosima::fastrtps::Duration_t(1, 0);
-  } else {
-    w.history().kind = KEEP_LAST_HISTORY_QOS;
-    w.history().depth = 64;
+// The same QoS as the XML profiles, for processes started without a profile file. Writers
+// and readers share everything but the writer-only timing (heartbeat, blocking, announcements).
+template <typename Qos>
+void SetCommonQos(Qos& q, QosClass c) {
+  q.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  auto limits = [&](int samples) {
+    q.resource_limits().max_samples = samples;
+    q.resource_limits().max_instances = samples;
+    q.resource_limits().max_samples_per_instance = 1;
+  };
+  switch (c) {
+    case QosClass::kReliable:
+      q.history().kind = KEEP_ALL_HISTORY_QOS;
+      limits(2048);
+      break;
+    case QosClass::kState:
+      q.history().kind = KEEP_LAST_HISTORY_QOS;
+      q.history().depth = 1;
+      limits(256);
+      q.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
+      q.liveliness().kind = AUTOMATIC_LIVELINESS_QOS;
+      q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(3, 0);
+      break;
+    case QosClass::kCommand:
+      q.history().kind = KEEP_LAST_HISTORY_QOS;
+      q.history().depth = 64;
+      break;
   }
+}
+
+DataWriterQos CodedWriterQos(QosClass c) {
+  DataWriterQos w = DATAWRITER_QOS_DEFAULT;
+  SetCommonQos(w, c);
+  w.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000);
+  if (c == QosClass::kReliable) w.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(1, 0);
+  if (c == QosClass::kState) w.liveliness().announcement_period = eprosima::fastrtps::Duration_t(1, 0);
   return w;
 }
 
-DataReaderQos CodedReaderQos(QosClass q) {
+DataReaderQos CodedReaderQos(QosClass c) {
   DataReaderQos r = DATAREADER_QOS_DEFAULT;
-  r.reliability().kind = RELIABLE_RELIABILITY_QOS;
-  if (q == QosClass::kReliable) {
-    r.history().kind = KEEP_ALL_HISTORY_QOS;
-    r.resource_limits().max_samples = 2048;
-    r.resource_limits().max_instances = 2048;
-    r.resource_limits().max_samples_per_instance = 1;
-  } else if (q == QosClass::kState) {
-    r.history().kind = KEEP_LAST_HISTORY_QOS;
-    r.history().depth = 1;
-    r.resource_limits().max_samples = 256;
-    r.resource_limits().max_instances = 256;
-    r.resource_limits().max_samples_per_instance = 1;
-    r.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
-    r.liveliness().kind = AUTOMATIC_LIVELINESS_QOS;
-    r.liveliness().lease_duration = eprosima::fastrtps::Duration_t(3, 0);
-  } else {
-    r.history().kind = KEEP_LAST_HISTORY_QOS;
-    r.history().depth = 64;
-  }
+  SetCommonQos(r, c);
   return r;
 }
 
