@@ -8,7 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/build/bin)
+# Binaries go to the build tree: build/bin with the README's default build directory, and a
+# second build directory never overwrites the first one's.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(EVOGAIT_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 
 option(EVOGAIT_BUILD_TESTS "Build the tests" ON)
@@ -27,6 +29,7 @@ find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
 
 # Bullet's Debian package works in module mode only; wrap it in an imported target.
 add_library(evogait_bullet INTERFACE)
@@ -47,11 +50,13 @@ add_subdirectory(libs/sim)
 add_subdirectory(libs/evolve)
 add_subdirectory(libs/store)
 add_subdirectory(libs/experiment)
+add_subdirectory(libs/local_evaluator)
 add_subdirectory(services/common)
 add_subdirectory(services/dds)
 add_subdirectory(services/simulator)
 add_subdirectory(services/evolution)
 add_subdirectory(services/gateway)
+add_subdirectory(tools)
 
 if(EVOGAIT_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "evogait/experiment/runner.h"
+#include "evogait/local_evaluator/local_evaluator.h"
 
 using namespace evogait;
 
@@ -64,15 +65,15 @@ int main(int argc, char** argv) {
       for (int budget : budgets) {
         const store::EvaluationRow* best = nullptr;
         for (int i = 0; i < budget && i < static_cast<int>(rows.size()); ++i)
-          if (!best || rows[static_cast<std::size_t>(i)].fitness > best->fitness) best = &rows[static_cast<std::size_t>(i)];
+          if (!best || rows[static_cast<std::size_t>(i)].result.fitness > best->result.fitness) best = &rows[static_cast<std::size_t>(i)];
         Cell& cell = cells[{algorithm, budget}];
-        cell.fitness.push_back(best->fitness);
-        cell.speed.push_back(best->fell ? 0.0 : best->speed_mps);
-        cell.lateral.push_back(best->lateral_deviation_m);
-        cell.walked += best->fell ? 0 : 1;
+        cell.fitness.push_back(best->result.fitness);
+        cell.speed.push_back(best->result.indicators.fell ? 0.0 : best->result.indicators.speed_mps);
+        cell.lateral.push_back(best->result.indicators.lateral_deviation_m);
+        cell.walked += best->result.indicators.fell ? 0 : 1;
         std::cerr << nlohmann::json{{"algorithm", algorithm}, {"seed", seed}, {"budget", budget},
-                                    {"best_fitness", best->fitness}, {"speed_mps", best->speed_mps},
-                                    {"lateral_deviation_m", best->lateral_deviation_m}, {"fell", best->fell},
+                                    {"best_fitness", best->result.fitness}, {"speed_mps", best->result.indicators.speed_mps},
+                                    {"lateral_deviation_m", best->result.indicators.lateral_deviation_m}, {"fell", best->result.indicators.fell},
                                     {"experiment_id", id}, {"wall_s", wall},
                                     {"genome", gait::ToJson(gait::FromVector(best->genes))}}
                          .dump()

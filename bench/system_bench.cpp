@@ -14,6 +14,7 @@
 
 #include "../tests/services/service_process.h"
 #include "evogait/experiment/runner.h"
+#include "evogait/local_evaluator/local_evaluator.h"
 // After Eigen: httplib pulls in <resolv.h>, whose _res macro breaks Eigen headers.
 #include <httplib.h>
 
@@ -65,8 +66,8 @@ double DistributedRate(const fs::path& dir, const experiment::ExperimentConfig& 
   WaitFor([&] {
     auto s = store::Store::Open(db);
     const auto row = s->GetExperiment(id);
-    if (t0 == 0 && row->status == "running") t0 = Now();
-    return row->status == "completed";
+    if (t0 == 0 && row->status == store::ExperimentStatus::kRunning) t0 = Now();
+    return row->status == store::ExperimentStatus::kCompleted;
   }, 3600);
   auto s = store::Store::Open(db);
   // Rate from the first to the last stored evaluation (excludes the start-up poll).

@@ -1,7 +1,8 @@
 add_library(evogait_common
   src/error.cpp
   src/json_fields.cpp
+  src/thread_pool.cpp
 )
 target_include_directories(evogait_common PUBLIC include)
-target_link_libraries(evogait_common PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(evogait_common PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 evogait_target_defaults(evogait_common)

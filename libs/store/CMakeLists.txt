@@ -4,6 +4,7 @@ set(EVOGAIT_MIGRATIONS
   0002_query_indexes.sql
   0003_evaluations_by_experiment.sql
   0004_artefacts_and_conditions.sql
+  0005_physics_steps.sql
 )
 set(migrations_cpp "${CMAKE_CURRENT_BINARY_DIR}/migrations_embedded.cpp")
 set(body "// Generated from db/migrations by libs/store/CMakeLists.txt. Do not edit.\n#include \"migrations.h\"\nnamespace evogait::store {\nconst std::vector<Migration>& Migrations() {\n  static const std::vector<Migration> m = {\n")
@@ -23,5 +24,5 @@ add_library(evogait_store
   ${migrations_cpp}
 )
 target_include_directories(evogait_store PUBLIC include PRIVATE src)
-target_link_libraries(evogait_store PUBLIC evogait_common PRIVATE SQLite::SQLite3)
+target_link_libraries(evogait_store PUBLIC evogait_common evogait_sim_core PRIVATE SQLite::SQLite3)
 evogait_target_defaults(evogait_store)

@@ -26,5 +26,5 @@ add_library(evogait_dds
   src/convert.cpp
 )
 target_include_directories(evogait_dds PUBLIC include)
-target_link_libraries(evogait_dds PUBLIC evogait_msgs evogait_experiment)
+target_link_libraries(evogait_dds PUBLIC evogait_msgs evogait_sim_core)
 evogait_target_defaults(evogait_dds)

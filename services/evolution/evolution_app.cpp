@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <deque>
-#include <iostream>
+#include <optional>
+
+#include <spdlog/spdlog.h>
 
 #include "evogait/common/error.h"
 #include "evogait/dds/convert.h"
@@ -16,9 +18,27 @@ namespace {
 struct Arrival {
   TaskKey task;
   experiment::EvaluationOutcome outcome;
-  bool ok = true;
-  std::string error;
+  std::optional<Error> refusal;  // the worker's error when it refused or failed the trial
 };
+
+// Thrown inside an experiment's thread when the service stops or the experiment is cancelled.
+struct Stopped {};
+
+msg::ExperimentStatus ToMsg(store::ExperimentStatus s) {
+  switch (s) {
+    case store::ExperimentStatus::kQueued:
+      return msg::STATUS_QUEUED;
+    case store::ExperimentStatus::kRunning:
+      return msg::STATUS_RUNNING;
+    case store::ExperimentStatus::kCompleted:
+      return msg::STATUS_COMPLETED;
+    case store::ExperimentStatus::kCancelled:
+      return msg::STATUS_CANCELLED;
+    case store::ExperimentStatus::kFailed:
+      return msg::STATUS_FAILED;
+  }
+  return msg::STATUS_FAILED;
+}
 
 }  // namespace
 
@@ -75,7 +95,7 @@ class EvolutionApp::RemoteEvaluator : public experiment::Evaluator {
           std::unique_lock<std::mutex> lock(run_->mutex);
           run_->cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return !run_->inbox.empty(); });
           if (run_->inbox.empty()) {
-            if (app_.stop_ || run_->cancelled) throw Error(ErrorCode::kFailedPrecondition, "stopped");
+            if (app_.stop_ || run_->cancelled) throw Stopped{};
             continue;
           }
           a = std::move(run_->inbox.front());
@@ -83,7 +103,7 @@ class EvolutionApp::RemoteEvaluator : public experiment::Evaluator {
         }
         auto it = index.find(a.task);
         if (it == index.end()) continue;  // a result from an earlier, abandoned batch
-        if (!a.ok) throw Error(ErrorCode::kInvalidArgument, "worker " + a.outcome.worker + " rejected a trial: " + a.error);
+        if (a.refusal) throw *a.refusal;
         {
           std::lock_guard<std::mutex> lock(app_.mutex_);
           app_.jobs_.erase(a.task);
@@ -127,7 +147,7 @@ EvolutionApp::EvolutionApp(EvolutionConfig config) : config_(std::move(config)),
       dds_->participant, dds::topics::kExperimentCommand, dds::QosClass::kCommand,
       [this](const msg::ExperimentCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
-        if (c.command() == "cancelled") {
+        if (c.command() == msg::COMMAND_CANCELLED) {
           auto it = runs_.find(c.experiment_id());
           if (it != runs_.end()) it->second->cancelled = true;
         }
@@ -167,9 +187,15 @@ void EvolutionApp::OnResult(const void* p) {
     run = it->second;
     a.task = *task;
   }
-  a.ok = r.ok();
-  a.error = r.error();
-  a.outcome.result = dds::ResultFromMsg(r);
+  if (!r.ok()) {
+    a.refusal = dds::ErrorFromResult(r);
+  } else {
+    try {
+      a.outcome.result = dds::ResultFromMsg(r);
+    } catch (const Error& e) {
+      a.refusal = e;
+    }
+  }
   a.outcome.wall_time_s = r.wall_time_s();
   a.outcome.worker = r.worker_id();
   a.outcome.conditions_json = r.conditions_json();
@@ -197,7 +223,7 @@ void EvolutionApp::StartExperiment(std::int64_t id) {
         if (now - last_check > config_.poll_period_s) {
           last_check = now;
           const auto row = store->GetExperiment(run->id);
-          if (!row || row->status == "cancelled") run->cancelled = true;
+          if (!row || row->status == store::ExperimentStatus::kCancelled) run->cancelled = true;
         }
         return run->cancelled.load();
       };
@@ -207,7 +233,7 @@ void EvolutionApp::StartExperiment(std::int64_t id) {
         last_publish = now;
         msg::ExperimentProgress m;
         m.experiment_id(run->id);
-        m.status("running");
+        m.status(msg::STATUS_RUNNING);
         m.evaluations_done(p.done);
         m.evaluations_total(p.total);
         m.generation(p.generation);
@@ -216,33 +242,35 @@ void EvolutionApp::StartExperiment(std::int64_t id) {
         m.eta_s(p.eta_s);
         dds_->progress.Write(m);
       };
-      std::cerr << "evogait-evolution: experiment " << run->id << " running\n";
+      spdlog::info("experiment {} running", run->id);
       experiment::RunOutcome outcome;
       try {
         outcome = experiment::RunExperiment(*store, run->id, evaluator, hooks);
-      } catch (const Error& e) {
-        if (std::string(e.what()) != "stopped") throw;
+      } catch (const Stopped&) {
         outcome = experiment::RunOutcome::kStopped;
       }
       const auto row = store->GetExperiment(run->id);
-      std::cerr << "evogait-evolution: experiment " << run->id << " "
-                << (outcome == experiment::RunOutcome::kCompleted ? "completed" : row ? row->status : "gone") << "\n";
+      spdlog::info("experiment {} {}", run->id,
+                   outcome == experiment::RunOutcome::kCompleted ? std::string("completed")
+                   : row ? std::string(store::ToString(row->status))
+                         : std::string("gone"));
       if (row) {
         msg::ExperimentProgress m;
         m.experiment_id(run->id);
-        m.status(row->status);
+        m.status(ToMsg(row->status));
         m.evaluations_done(row->evaluations_done);
         m.evaluations_total(row->evaluations_total);
         m.best_fitness(row->best_fitness.value_or(0.0));
         dds_->progress.Write(m);
       }
     } catch (const std::exception& e) {
-      std::cerr << "evogait-evolution: experiment " << run->id << " failed: " << e.what() << "\n";
+      spdlog::error("experiment {} failed: {}", run->id, e.what());
       try {
         auto store = store::Store::Open(config_.db_path);
-        const auto row = store->GetExperiment(run->id);
-        if (row && row->status != "cancelled" && row->status != "failed") store->SetStatus(run->id, "failed", e.what());
-      } catch (const std::exception&) {
+        store->Transition(run->id, {store::ExperimentStatus::kQueued, store::ExperimentStatus::kRunning},
+                          store::ExperimentStatus::kFailed, e.what());
+      } catch (const std::exception& e2) {
+        spdlog::error("experiment {}: could not mark it failed: {}", run->id, e2.what());
       }
     }
     run->finished = true;
@@ -254,9 +282,9 @@ void EvolutionApp::ScanDatabase() {
   std::vector<std::int64_t> ids;
   try {
     if (!scan_store_) scan_store_ = store::Store::Open(config_.db_path);
-    ids = scan_store_->ExperimentsWithStatus({"queued", "running"});
+    ids = scan_store_->ExperimentsWithStatus({store::ExperimentStatus::kQueued, store::ExperimentStatus::kRunning});
   } catch (const std::exception& e) {
-    std::cerr << "evogait-evolution: database scan failed: " << e.what() << "\n";
+    spdlog::warn("database scan failed: {}", e.what());
     scan_store_.reset();  // reopen on the next scan
     return;
   }
@@ -281,7 +309,7 @@ void EvolutionApp::Dispatch() {
     std::lock_guard<std::mutex> lock(mutex_);
     const double now = Now();
     for (const auto& w : dispatcher_.ExpireWorkers(now))
-      std::cerr << "evogait-evolution: worker " << w << " is silent; its trials go to other workers\n";
+      spdlog::warn("worker {} is silent; its trials go to other workers", w);
     for (const auto& a : dispatcher_.Assign(now)) {
       auto j = jobs_.find(a.task);
       if (j != jobs_.end()) send.emplace_back(a, j->second);
@@ -299,13 +327,13 @@ void EvolutionApp::Dispatch() {
     r.trial_options_json(sim::ToJson(job.options).dump());
     r.record(false);
     if (job.robust.conditions > 0) r.robust_options_json(sim::ToJson(job.robust).dump());
-    if (!dds_->requests.Write(r)) std::cerr << "evogait-evolution: could not send request " << a.request_id << "\n";
+    if (!dds_->requests.Write(r)) spdlog::warn("could not send request {}", a.request_id);
   }
 }
 
 void EvolutionApp::Run() {
-  std::cerr << "evogait-evolution: database " << config_.db_path << ", "
-            << (dds_->participant.profiles_loaded() ? "XML QoS profiles" : "built-in QoS (no profile file)") << "\n";
+  spdlog::info("database {}, {}", config_.db_path,
+               dds_->participant.profiles_loaded() ? "XML QoS profiles" : "built-in QoS (no profile file)");
   double last_scan = 0;
   while (!stop_) {
     const double now = Now();

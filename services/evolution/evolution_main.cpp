@@ -1,20 +1,22 @@
 // evogait-evolution: the evolution service.
-//   evogait-evolution --db FILE.sqlite [--poll S] [--worker-timeout S]
+//   evogait-evolution --db FILE.sqlite [--poll S] [--worker-timeout S] [--log-level L]
 // DDS transports and discovery come from FASTRTPS_DEFAULT_PROFILES_FILE (config/dds/*.xml).
-#include <CLI/CLI.hpp>
-
+#include "evogait/service/cli.h"
 #include "evogait/service/run_app.h"
 #include "evolution_app.h"
 
 int main(int argc, char** argv) {
   CLI::App cli{"evogait-evolution: runs experiments on the simulator workers of the DDS domain"};
   evogait::evolution::EvolutionConfig config;
+  std::string log_level = "info";
   cli.add_option("--db", config.db_path, "SQLite database file (created if missing)")->required();
   cli.add_option("--poll", config.poll_period_s, "seconds between database scans")->check(CLI::Range(0.05, 60.0))->capture_default_str();
   cli.add_option("--worker-timeout", config.dispatcher.worker_timeout_s, "seconds of silence after which a worker is dead")
       ->check(CLI::Range(0.5, 600.0))
       ->capture_default_str();
-  CLI11_PARSE(cli, argc, argv);
+  evogait::service::AddLogLevelOption(cli, log_level);
+  if (auto code = evogait::service::ParseCommandLine(cli, argc, argv)) return *code;
+  evogait::service::SetupLogging("evogait-evolution", log_level);
   return evogait::service::RunApp<evogait::evolution::EvolutionApp>(
       "evogait-evolution", [&] { return std::make_unique<evogait::evolution::EvolutionApp>(config); });
 }

@@ -8,21 +8,41 @@ set(openapi_cpp "${CMAKE_CURRENT_BINARY_DIR}/openapi_embedded.cpp")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${openapi_json}")
 file(READ "${openapi_json}" openapi_text)
 file(CONFIGURE OUTPUT "${openapi_cpp}" CONTENT
-  "// Generated from services/gateway/openapi.json by services/gateway/CMakeLists.txt. Do not edit.\n#include \"openapi.h\"\nnamespace evogait::gateway {\nstd::string_view OpenApiDocument() {\n  static constexpr std::string_view kDocument = R\"evogait_json(${openapi_text})evogait_json\";\n  return kDocument;\n}\n}  // namespace evogait::gateway\n"
+  "// Generated from services/gateway/openapi.json by services/gateway/CMakeLists.txt. Do not edit.\n#include \"openapi.h\"\nnamespace evogait::gateway {\nstd::string_view OpenApiTemplate() {\n  static constexpr std::string_view kDocument = R\"evogait_json(${openapi_text})evogait_json\";\n  return kDocument;\n}\n}  // namespace evogait::gateway\n"
   @ONLY)
 
+find_package(prometheus-cpp REQUIRED)
+
+# The HTTP layer runs no physics: it links the store, the experiment configuration and the
+# engine-neutral trial types only.
 add_library(evogait_gateway
   api.cpp
-  local_farm.cpp
+  http.cpp
+  query.cpp
+  views.cpp
+  metrics.cpp
+  openapi.cpp
   ${openapi_cpp}
 )
 target_include_directories(evogait_gateway PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evogait_gateway
-  PUBLIC evogait_experiment evogait_sim evogait_store nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::HTTPLIB Threads::Threads)
+  PUBLIC evogait_experiment evogait_sim_core evogait_store nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
+  PRIVATE prometheus-cpp::core Threads::Threads)
 evogait_target_defaults(evogait_gateway)
 
-# The executable: the HTTP layer above wired to the DDS farm.
+# In-process evaluation (single-host use and tests): the one gateway target with physics.
+add_library(evogait_gateway_local local/local_farm.cpp)
+target_include_directories(evogait_gateway_local PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/local)
+target_link_libraries(evogait_gateway_local PUBLIC evogait_gateway evogait_sim)
+evogait_target_defaults(evogait_gateway_local)
+
+# The executable: the HTTP layer wired to the DDS farm; with -DEVOGAIT_GATEWAY_LOCAL=ON also
+# --local-threads, which runs POST /evaluations in the gateway's own process.
+option(EVOGAIT_GATEWAY_LOCAL "Build evogait-gateway with in-process evaluation (--local-threads)" OFF)
 add_executable(evogait-gateway gateway_main.cpp dds_farm.cpp)
-target_link_libraries(evogait-gateway PRIVATE evogait_gateway evogait_dds evogait_service CLI11::CLI11)
+target_link_libraries(evogait-gateway PRIVATE evogait_gateway evogait_dds evogait_service)
+if(EVOGAIT_GATEWAY_LOCAL)
+  target_link_libraries(evogait-gateway PRIVATE evogait_gateway_local)
+  target_compile_definitions(evogait-gateway PRIVATE EVOGAIT_GATEWAY_LOCAL=1)
+endif()
 evogait_target_defaults(evogait-gateway)

@@ -3,8 +3,9 @@
 // listed, inspected and cancelled through the database, which the evolution service polls;
 // single evaluations run on the simulator farm.
 //
-// The server runs on its own thread pool. Each request borrows a database connection from a
-// pool (a store::Store is one SQLite connection and is never shared by two threads at once).
+// The server runs on its own thread pool (GatewayOptions::threads). Each request borrows a
+// database connection from a pool (a store::Store is one SQLite connection and is never shared
+// by two threads at once).
 // Every error response is {"error": "<message naming the problem>"} with a 4xx/5xx status.
 #pragma once
 
@@ -23,6 +24,12 @@ struct GatewayOptions {
   std::string bearer_token;  // empty = no authentication on POST routes
   std::size_t max_body_bytes = 1 << 20;
   double evaluation_timeout_s = 120;  // POST /evaluations: how long the farm may take
+  // Connections: each one being read holds a thread; a silent or slow client is dropped after
+  // the read timeout, an idle keep-alive connection after its timeout.
+  int threads = 256;
+  double read_timeout_s = 5;
+  double write_timeout_s = 5;
+  double keep_alive_timeout_s = 2;
 };
 
 class Gateway {

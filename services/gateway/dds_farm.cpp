@@ -95,14 +95,16 @@ FarmEvaluation DdsFarm::Evaluate(const gait::Genome& genome, const sim::TrialOpt
     double best = 1e18;
     const double now = Now();
     for (const auto& [id, entry] : im->workers) {
-      if (now - entry.second > im->worker_timeout_s || entry.first.capacity() <= 0) continue;
+      if (now - entry.second > im->worker_timeout_s || entry.first.capacity() <= 0 ||
+          entry.first.protocol_version() != dds::kProtocolVersion)
+        continue;
       const double load = (entry.first.busy() + im->sent[id]) / static_cast<double>(entry.first.capacity());
       if (load < best) {
         best = load;
         worker = id;
       }
     }
-    if (worker.empty()) throw Error(ErrorCode::kFailedPrecondition, "no live simulator workers");
+    if (worker.empty()) throw Error(ErrorCode::kUnavailable, "no live simulator workers");
   }
   const std::string request_id = "gateway-" + std::to_string(getpid()) + "-" + std::to_string(im->next++);
   msg::EvaluationRequest r;
@@ -125,7 +127,7 @@ FarmEvaluation DdsFarm::Evaluate(const gait::Genome& genome, const sim::TrialOpt
   };
   if (!im->requests.Write(r)) {
     forget();
-    throw Error(ErrorCode::kResourceExhausted, "could not send the request to worker " + worker);
+    throw Error(ErrorCode::kUnavailable, "could not send the request to worker " + worker);
   }
   std::optional<msg::EvaluationResult> result;
   {
@@ -135,8 +137,8 @@ FarmEvaluation DdsFarm::Evaluate(const gait::Genome& genome, const sim::TrialOpt
   }
   forget();
   if (!result)
-    throw Error(ErrorCode::kResourceExhausted, "worker " + worker + " sent no result within " + std::to_string(timeout_s) + " s");
-  if (!result->ok()) throw Error(ErrorCode::kInvalidArgument, result->error());
+    throw Error(ErrorCode::kDeadlineExceeded, "worker " + worker + " sent no result within " + FormatNumber(timeout_s) + " s");
+  if (!result->ok()) throw dds::ErrorFromResult(*result);
   FarmEvaluation out;
   out.result = dds::ResultFromMsg(*result);
   out.wall_time_s = result->wall_time_s();
@@ -148,14 +150,14 @@ FarmEvaluation DdsFarm::Evaluate(const gait::Genome& genome, const sim::TrialOpt
 void DdsFarm::NotifySubmitted(std::int64_t experiment_id) {
   msg::ExperimentCommand c;
   c.experiment_id(experiment_id);
-  c.command("submitted");
+  c.command(msg::COMMAND_SUBMITTED);
   impl_->commands.Write(c);
 }
 
 void DdsFarm::NotifyCancelled(std::int64_t experiment_id) {
   msg::ExperimentCommand c;
   c.experiment_id(experiment_id);
-  c.command("cancelled");
+  c.command(msg::COMMAND_CANCELLED);
   impl_->commands.Write(c);
 }
 

@@ -1,6 +1,6 @@
 // What the gateway needs from the simulator farm: the live workers, and one evaluation on any
-// of them. The DDS implementation (dds_farm.h) talks to simulator services; LocalFarm runs
-// trials in-process (single-host use and tests).
+// of them. The DDS implementation (dds_farm.h) talks to simulator services; LocalFarm
+// (local/local_farm.h, its own target, linked only when asked) runs trials in-process.
 #pragma once
 
 #include <cstdint>
@@ -12,8 +12,7 @@
 
 #include "evogait/gait/genome.h"
 #include "evogait/sim/options.h"
-#include "evogait/sim/sim_model.h"
-#include "evogait/sim/trial.h"
+#include "evogait/sim/trial_result.h"
 
 namespace evogait::gateway {
 
@@ -38,28 +37,15 @@ class Farm {
  public:
   virtual ~Farm() = default;
   virtual std::vector<WorkerInfo> Workers() = 0;
-  // Evaluates one genome on a live worker. Throws Error(kFailedPrecondition) when no worker is
-  // live, Error(kResourceExhausted) when no result arrives within timeout_s, Error(kInvalidArgument)
-  // when the worker rejects the request.
+  // Evaluates one genome on a live worker. Throws Error(kUnavailable) when no worker is live,
+  // Error(kDeadlineExceeded) when no result arrives within timeout_s, and the worker's own
+  // error code (e.g. kInvalidArgument, kUnsupportedVersion) when it refuses the request.
   virtual FarmEvaluation Evaluate(const gait::Genome& genome, const sim::TrialOptions& options, bool record,
                                   double timeout_s) = 0;
   // Nudges the evolution service after a submission or a cancellation (the database is the
   // source of truth; this only shortens the delay).
   virtual void NotifySubmitted(std::int64_t /*experiment_id*/) {}
   virtual void NotifyCancelled(std::int64_t /*experiment_id*/) {}
-};
-
-// Trials on this process's threads, reported as one worker named `worker_id`.
-class LocalFarm : public Farm {
- public:
-  LocalFarm(std::shared_ptr<const sim::SimModel> model, int threads, std::string worker_id);
-  std::vector<WorkerInfo> Workers() override;
-  FarmEvaluation Evaluate(const gait::Genome& genome, const sim::TrialOptions& options, bool record,
-                          double timeout_s) override;
-
- private:
-  struct State;
-  std::shared_ptr<State> state_;
 };
 
 }  // namespace evogait::gateway

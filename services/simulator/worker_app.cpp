@@ -3,8 +3,10 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <iostream>
 
+#include <spdlog/spdlog.h>
+
+#include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
 #include "evogait/dds/convert.h"
 #include "evogait/dds/participant.h"
@@ -27,10 +29,6 @@ std::string HostName() {
 
 }  // namespace
 
-struct WorkerApp::Job {
-  msg::EvaluationRequest request;
-};
-
 struct WorkerApp::Dds {
   dds::Participant participant;
   dds::Writer<msg::EvaluationResult, msg::EvaluationResultPubSubType> results;
@@ -47,26 +45,20 @@ WorkerApp::WorkerApp(WorkerConfig config, std::shared_ptr<const sim::SimModel> m
   if (config_.worker_id.empty()) config_.worker_id = HostName() + "-" + std::to_string(getpid());
   if (config_.threads < 1) config_.threads = 1;
   started_s_ = NowS();
+  pool_ = std::make_unique<ThreadPool>(config_.threads);
   dds_ = std::make_unique<Dds>(config_.worker_id);
   dds_->requests = std::make_unique<dds::Reader<msg::EvaluationRequest, msg::EvaluationRequestPubSubType>>(
       dds_->participant, dds::topics::kEvaluationRequest, dds::QosClass::kReliable,
       [this](const msg::EvaluationRequest& r, const eprosima::fastdds::dds::SampleInfo&) {
         if (r.worker_id() != config_.worker_id) return;  // addressed to another worker
-        auto job = std::make_shared<Job>();
-        job->request = r;
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          queue_.push_back(std::move(job));
-        }
-        cv_.notify_one();
+        pool_->Submit([this, request = r] { RunRequest(&request); });
       });
-  for (int i = 0; i < config_.threads; ++i) threads_.emplace_back([this] { Work(); });
 }
 
 WorkerApp::~WorkerApp() {
   Stop();
-  for (auto& t : threads_) t.join();
-  dds_->requests.reset();
+  dds_->requests.reset();  // no new requests...
+  pool_.reset();           // ...and the trials running now finish and publish
 }
 
 void WorkerApp::Stop() {
@@ -75,8 +67,8 @@ void WorkerApp::Stop() {
 }
 
 void WorkerApp::Run() {
-  std::cerr << "evogait-simulator " << config_.worker_id << ": " << config_.threads << " threads, "
-            << (dds_->participant.profiles_loaded() ? "XML QoS profiles" : "built-in QoS (no profile file)") << "\n";
+  spdlog::info("worker {}: {} threads, {}", config_.worker_id, config_.threads,
+               dds_->participant.profiles_loaded() ? "XML QoS profiles" : "built-in QoS (no profile file)");
   while (!stop_) {
     PublishStatus();
     std::unique_lock<std::mutex> lock(mutex_);
@@ -90,7 +82,7 @@ void WorkerApp::PublishStatus() {
   s.worker_id(config_.worker_id);
   s.host(HostName());
   s.capacity(config_.threads);
-  s.busy(busy_.load());
+  s.busy(pool_->busy());
   s.completed(completed_.load());
   const double up = NowS() - started_s_;
   s.evaluations_per_s(up > 0 ? static_cast<double>(completed_.load()) / up : 0.0);
@@ -98,54 +90,51 @@ void WorkerApp::PublishStatus() {
   dds_->status.Write(s);
 }
 
-void WorkerApp::Work() {
-  while (true) {
-    std::shared_ptr<Job> job;
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      cv_.wait(lock, [this] { return stop_ || !queue_.empty(); });
-      if (stop_) return;
-      job = queue_.front();
-      queue_.pop_front();
+void WorkerApp::RunRequest(const void* p) {
+  const auto& req = *static_cast<const msg::EvaluationRequest*>(p);
+  msg::EvaluationResult out;
+  out.request_id(req.request_id());
+  out.worker_id(config_.worker_id);
+  const double start = NowS();
+  try {
+    if (req.protocol_version() != dds::kProtocolVersion)
+      throw Error(ErrorCode::kUnsupportedVersion, "protocol_version: " + std::to_string(req.protocol_version()) +
+                                                      " is not supported (expected " +
+                                                      std::to_string(dds::kProtocolVersion) + ")");
+    const auto options = sim::TrialOptionsFromJson(
+        req.trial_options_json().empty() ? nlohmann::json::object() : ParseJson(req.trial_options_json(), "trial_options_json"),
+        "trial");
+    const gait::Genome genome = dds::FromMsg(req.genes());
+    gait::Validate(genome);
+    const sim::RobustOptions robust =
+        req.robust_options_json().empty()
+            ? sim::RobustOptions{}
+            : sim::RobustOptionsFromJson(ParseJson(req.robust_options_json(), "robust_options_json"), "robust");
+    if (req.record() || robust.conditions == 0) {
+      sim::Trajectory trajectory;
+      const auto result = sim::EvaluateGait(*model_, genome, options, req.record() ? &trajectory : nullptr);
+      dds::FillResult(result, out);
+      if (req.record()) out.trajectory_json(sim::ToJson(trajectory).dump());
+    } else {
+      const auto e = sim::EvaluateGenome(*model_, genome, options, robust);
+      dds::FillResult(e.summary, out);
+      out.conditions_json(e.ConditionsJson().dump());
     }
-    ++busy_;
-    const auto& req = job->request;
-    msg::EvaluationResult out;
-    out.request_id(req.request_id());
-    out.worker_id(config_.worker_id);
-    const double start = NowS();
-    try {
-      if (req.protocol_version() != dds::kProtocolVersion)
-        ThrowInvalid("protocol_version: " + std::to_string(req.protocol_version()) + " is not supported (expected " +
-                     std::to_string(dds::kProtocolVersion) + ")");
-      const auto options = sim::TrialOptionsFromJson(
-          req.trial_options_json().empty() ? nlohmann::json::object() : ParseJson(req.trial_options_json(), "trial_options_json"),
-          "trial");
-      const gait::Genome genome = dds::FromMsg(req.genes());
-      const sim::RobustOptions robust =
-          req.robust_options_json().empty()
-              ? sim::RobustOptions{}
-              : sim::RobustOptionsFromJson(ParseJson(req.robust_options_json(), "robust_options_json"), "robust");
-      if (req.record() || robust.conditions == 0) {
-        sim::Trajectory trajectory;
-        const auto result = sim::EvaluateGait(*model_, genome, options, req.record() ? &trajectory : nullptr);
-        dds::FillResult(result, out);
-        if (req.record()) out.trajectory_json(sim::ToJson(trajectory).dump());
-      } else {
-        const auto e = sim::EvaluateGenome(*model_, genome, options, robust);
-        dds::FillResult(e.summary, out);
-        out.conditions_json(e.ConditionsJson().dump());
-      }
-      out.ok(true);
-    } catch (const std::exception& e) {
-      out.ok(false);
-      out.error(e.what());
-    }
-    out.wall_time_s(NowS() - start);
-    --busy_;
-    ++completed_;
-    if (!dds_->results.Write(out)) std::cerr << "evogait-simulator: could not publish result " << req.request_id() << "\n";
+    out.ok(true);
+    out.error_code(msg::ERROR_NONE);
+  } catch (const Error& e) {
+    out.ok(false);
+    out.error_code(dds::ToMsg(e.code()));
+    out.error(e.what());
+  } catch (const std::exception& e) {
+    out.ok(false);
+    out.error_code(msg::ERROR_INTERNAL);
+    out.error(e.what());
   }
+  out.wall_time_s(NowS() - start);
+  ++completed_;
+  if (!out.ok()) spdlog::info("request {} refused: {}", req.request_id(), out.error());
+  if (!dds_->results.Write(out)) spdlog::warn("could not publish the result of request {}", req.request_id());
 }
 
 }  // namespace evogait::simulator

@@ -6,13 +6,11 @@
 
 #include <atomic>
 #include <condition_variable>
-#include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
-#include <vector>
 
+#include "evogait/common/thread_pool.h"
 #include "evogait/sim/sim_model.h"
 
 namespace evogait::simulator {
@@ -34,20 +32,17 @@ class WorkerApp {
 
  private:
   struct Dds;
-  struct Job;
-  void Work();
+  void RunRequest(const void* request);  // msg::EvaluationRequest
   void PublishStatus();
 
   WorkerConfig config_;
   std::shared_ptr<const sim::SimModel> model_;
   std::unique_ptr<Dds> dds_;
+  std::unique_ptr<ThreadPool> pool_;
   std::mutex mutex_;
   std::condition_variable cv_;
-  std::deque<std::shared_ptr<Job>> queue_;
   std::atomic<bool> stop_{false};
-  std::atomic<int> busy_{0};
   std::atomic<unsigned long long> completed_{0};
-  std::vector<std::thread> threads_;
   double started_s_ = 0.0;
 };
 

@@ -1,4 +1,5 @@
-#include "evogait/experiment/evaluator.h"
+#include "evogait/local_evaluator/local_evaluator.h"
+#include "evogait/sim/trial.h"
 
 #include <gtest/gtest.h>
 

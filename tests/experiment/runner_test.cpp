@@ -1,4 +1,5 @@
 #include "evogait/experiment/runner.h"
+#include "evogait/local_evaluator/local_evaluator.h"
 
 #include <gtest/gtest.h>
 
@@ -46,8 +47,8 @@ bool SameRun(const std::vector<store::EvaluationRow>& a, const std::vector<store
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a[i].generation != b[i].generation || a[i].individual != b[i].individual) return false;
     if (std::memcmp(a[i].genes.data(), b[i].genes.data(), sizeof(double) * a[i].genes.size()) != 0) return false;
-    if (std::memcmp(&a[i].fitness, &b[i].fitness, sizeof(double)) != 0) return false;
-    if (std::memcmp(&a[i].distance_m, &b[i].distance_m, sizeof(double)) != 0) return false;
+    if (std::memcmp(&a[i].result.fitness, &b[i].result.fitness, sizeof(double)) != 0) return false;
+    if (std::memcmp(&a[i].result.indicators.distance_m, &b[i].result.indicators.distance_m, sizeof(double)) != 0) return false;
   }
   return true;
 }
@@ -69,7 +70,7 @@ TEST(Runner, CompletesWithOneRowPerEvaluation) {
   };
   EXPECT_EQ(RunExperiment(*s, id, ev, hooks), RunOutcome::kCompleted);
   const auto row = s->GetExperiment(id);
-  EXPECT_EQ(row->status, "completed");
+  EXPECT_EQ(row->status, store::ExperimentStatus::kCompleted);
   EXPECT_EQ(row->evaluations_done, 18);
   EXPECT_EQ(All(*s, id).size(), 18u);
   EXPECT_EQ(s->Generations(id).size(), 3u);
@@ -120,7 +121,7 @@ TEST(Runner, StopAndResumeEqualsUninterrupted) {
   }
   EXPECT_EQ(RunExperiment(*s, resumed, ev), RunOutcome::kCompleted);
   EXPECT_TRUE(SameRun(All(*s, reference), All(*s, resumed)));
-  EXPECT_EQ(s->Best(reference)->fitness, s->Best(resumed)->fitness);
+  EXPECT_EQ(s->Best(reference)->result.fitness, s->Best(resumed)->result.fitness);
   EXPECT_EQ(s->Generations(resumed).size(), 3u);
 }
 
@@ -140,7 +141,7 @@ TEST(Runner, RepeatedGenomesComeFromTheCache) {
       return o.worker != "cache" && std::memcmp(o.genes.data(), r.genes.data(), sizeof(double) * 10) == 0;
     });
     ASSERT_NE(original, rows.end());
-    EXPECT_EQ(original->fitness, r.fitness);
+    EXPECT_EQ(original->result.fitness, r.result.fitness);
   }
   EXPECT_GE(cached, 2);  // the two elites of generations 1 and 2
 }
@@ -182,7 +183,7 @@ TEST(Runner, ContradictingStoredRowsFailTheExperiment) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::kFailedPrecondition);
   }
-  EXPECT_EQ(s->GetExperiment(id)->status, "failed");
+  EXPECT_EQ(s->GetExperiment(id)->status, store::ExperimentStatus::kFailed);
 }
 
 // A missing experiment is a not-found error.
@@ -208,7 +209,7 @@ TEST(Runner, SummaryHasTheBest) {
   const auto j = Summary(*s, id);
   EXPECT_EQ(j["status"], "completed");
   EXPECT_EQ(j["evaluations"], 18);
-  EXPECT_EQ(j["best"]["fitness"].get<double>(), s->Best(id)->fitness);
+  EXPECT_EQ(j["best"]["fitness"].get<double>(), s->Best(id)->result.fitness);
   EXPECT_TRUE(j["best"]["genome"].contains("swing_amplitude"));
 }
 

@@ -1,4 +1,7 @@
 #include "api.h"
+// Eigen (through the model) before httplib: <resolv.h> defines a macro _res that Eigen uses as a name.
+#include "evogait/sim/trial.h"
+#include "local_farm.h"
 
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
@@ -122,13 +125,14 @@ store::EvaluationRow Row(std::int64_t experiment, int generation, int individual
   r.individual = individual;
   r.genes = gait::ToVector(gait::GenomeFromJson(WalkingGenome()));
   r.genes[0] = 0.1 + 0.2 * individual / 7.0;  // full-precision values that do not print short
-  r.distance_m = fitness * 3;
-  r.speed_mps = fitness;
-  r.fell = fell;
-  r.fall_time_s = fell ? 0.5 : -1;
-  r.fitness = fitness;
-  r.gait_time_s = 1;
-  r.sim_time_s = 1.2;
+  r.result.indicators.distance_m = fitness * 3;
+  r.result.indicators.speed_mps = fitness;
+  r.result.indicators.fell = fell;
+  r.result.indicators.fall_time_s = fell ? 0.5 : -1;
+  r.result.fitness = fitness;
+  r.result.indicators.gait_time_s = 1;
+  r.result.sim_time_s = 1.2;
+  r.result.physics_steps = 600;
   r.wall_time_s = 0.25;
   r.worker = "w,\"1\"";  // needs CSV quoting
   return r;
@@ -228,13 +232,31 @@ class GatewayTest : public ::testing::Test {
 
   std::unique_ptr<store::Store> Db() { return store::Store::Open(db_path_); }
 
+  // Puts an experiment in any state with plain SQL, as another process might have.
+  void ForceStatus(std::int64_t id, const char* status, const char* error = "") {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(db_path_.c_str(), &db), SQLITE_OK);
+    sqlite3_busy_timeout(db, 10000);
+    sqlite3_stmt* st = nullptr;
+    sqlite3_prepare_v2(db,
+                       "UPDATE experiments SET status = ?1, error = NULLIF(?2, ''), finished_at = CASE WHEN ?1 IN "
+                       "('completed', 'cancelled', 'failed') THEN '2026-01-01T00:00:00Z' END WHERE id = ?3",
+                       -1, &st, nullptr);
+    sqlite3_bind_text(st, 1, status, -1, SQLITE_TRANSIENT);
+    sqlite3_bind_text(st, 2, error, -1, SQLITE_TRANSIENT);
+    sqlite3_bind_int64(st, 3, id);
+    EXPECT_EQ(sqlite3_step(st), SQLITE_DONE);
+    sqlite3_finalize(st);
+    sqlite3_close(db);
+  }
+
   std::int64_t Insert(const json& config, const std::string& status = "queued") {
     const auto c = experiment::ExperimentConfigFromJson(config);
     auto s = Db();
     const auto id =
         s->CreateExperiment(c.name, c.algorithm, experiment::ToJson(c).dump(),
                             static_cast<std::int64_t>(c.seed), experiment::PlannedEvaluations(c));
-    if (status != "queued") s->SetStatus(id, status);
+    if (status != "queued") ForceStatus(id, status.c_str());
     return id;
   }
 
@@ -274,7 +296,7 @@ TEST_F(GatewayTest, SubmitStoresAQueuedExperiment) {
 
   const auto row = Db()->GetExperiment(id);
   ASSERT_TRUE(row.has_value());
-  EXPECT_EQ(row->status, "queued");
+  EXPECT_EQ(store::ToString(row->status), "queued");
   EXPECT_EQ(row->name, "walker");
   EXPECT_EQ(row->algorithm, "ga");
   EXPECT_EQ(row->seed, 11);
@@ -288,7 +310,7 @@ TEST_F(GatewayTest, SubmitStoresAQueuedExperiment) {
 TEST_F(GatewayTest, ListFiltersAndPages) {
   std::vector<std::int64_t> ids;
   for (int i = 0; i < 5; ++i)
-    ids.push_back(Insert(SmallExperiment("e" + std::to_string(i)), i % 2 ? "running" : "queued"));
+    ids.push_back(Insert(SmallExperiment(std::to_string(i).insert(0, "e")), i % 2 ? "running" : "queued"));
 
   const json all = Get("/api/v1/experiments").Json();
   EXPECT_EQ(all["total"], 5);
@@ -365,7 +387,7 @@ TEST_F(GatewayTest, GetWithoutEvaluationsHasNullProgressFields) {
   EXPECT_EQ(j["progress"]["evaluations_per_s"], 0.0);
   EXPECT_TRUE(j["progress"]["eta_s"].is_null());
 
-  Db()->SetStatus(id, "failed", "stored configuration is invalid");
+  ForceStatus(id, "failed", "stored configuration is invalid");
   const json f = Get("/api/v1/experiments/" + std::to_string(id)).Json();
   EXPECT_EQ(f["status"], "failed");
   EXPECT_EQ(f["error"], "stored configuration is invalid");
@@ -382,7 +404,7 @@ TEST_F(GatewayTest, CancelThenConflict) {
   ASSERT_EQ(r.status, 200) << r.body;
   EXPECT_EQ(r.Json()["status"], "cancelled");
   EXPECT_EQ(r.Json()["id"], id);
-  EXPECT_EQ(Db()->GetExperiment(id)->status, "cancelled");
+  EXPECT_EQ(store::ToString(Db()->GetExperiment(id)->status), "cancelled");
   EXPECT_EQ(farm_.cancelled, std::vector<std::int64_t>{id});
 
   const std::string before = Snapshot(db_path_);
@@ -398,7 +420,7 @@ TEST_F(GatewayTest, CancelThenConflict) {
 TEST_F(GatewayTest, CancelRunning) {
   const auto id = Insert(SmallExperiment(), "running");
   EXPECT_EQ(Call("POST", "/api/v1/experiments/" + std::to_string(id) + "/cancel").status, 200);
-  EXPECT_EQ(Db()->GetExperiment(id)->status, "cancelled");
+  EXPECT_EQ(store::ToString(Db()->GetExperiment(id)->status), "cancelled");
 }
 
 // The generation log comes back in order with every statistic.
@@ -810,7 +832,7 @@ TEST_F(GatewayTest, MissingOrParameterisedContentTypeIsJson) {
   EXPECT_EQ(raw.rfind("HTTP/1.1 201", 0), 0u) << raw;
   EXPECT_EQ(Call("POST", "/api/v1/experiments", body, "application/json; charset=utf-8").status,
             201);
-  EXPECT_EQ(Db()->CountExperiments("queued"), 2);
+  EXPECT_EQ(Db()->CountExperiments(store::ExperimentStatus::kQueued), 2);
 }
 
 // A POST without Content-Length has an empty body: a cancel works, a submission is a 400.
@@ -820,13 +842,13 @@ TEST_F(GatewayTest, PostWithoutContentLength) {
       RawRequest(gateway_->port(), "POST /api/v1/experiments/" + std::to_string(id) +
                                        "/cancel HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
   EXPECT_EQ(cancel.rfind("HTTP/1.1 200", 0), 0u) << cancel;
-  EXPECT_EQ(Db()->GetExperiment(id)->status, "cancelled");
+  EXPECT_EQ(store::ToString(Db()->GetExperiment(id)->status), "cancelled");
   const std::string submit =
       RawRequest(gateway_->port(),
                  "POST /api/v1/experiments HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
   EXPECT_EQ(submit.rfind("HTTP/1.1 400", 0), 0u) << submit;
   EXPECT_NE(submit.find("request body"), std::string::npos) << submit;
-  EXPECT_EQ(Db()->CountExperiments(""), 1);
+  EXPECT_EQ(Db()->CountExperiments(std::nullopt), 1);
 }
 
 // A request httplib itself rejects (a malformed request line) still gets a JSON error.

@@ -7,6 +7,7 @@
 
 #include "evogait/experiment/experiment_config.h"
 #include "evogait/experiment/runner.h"
+#include "evogait/local_evaluator/local_evaluator.h"
 #include "evogait/store/store.h"
 #include "service_process.h"
 
@@ -56,7 +57,7 @@ class Distributed : public ::testing::Test {
   }
   std::string Status(std::int64_t id) {
     auto s = evogait::store::Store::Open(db_);
-    return s->GetExperiment(id)->status;
+    return std::string(evogait::store::ToString(s->GetExperiment(id)->status));
   }
   // The best genome and fitness the in-process runner finds for the same configuration.
   nlohmann::json Reference(const ExperimentConfig& c) {

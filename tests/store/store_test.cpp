@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <thread>
+
 #include "evogait/common/error.h"
+#include "evogait/sim/indicator_table.h"
 #include "temp_dir.h"
 
 namespace evogait::store {
@@ -15,9 +18,9 @@ EvaluationRow Eval(std::int64_t exp, int gen, int ind, double fitness) {
   r.generation = gen;
   r.individual = ind;
   for (std::size_t g = 0; g < kGenes; ++g) r.genes[g] = 0.1 * static_cast<double>(g) + 1.0 / 3.0;
-  r.fitness = fitness;
-  r.distance_m = fitness * 10;
-  r.fell = fitness == 0.0;
+  r.result.fitness = fitness;
+  r.result.indicators.distance_m = fitness * 10;
+  r.result.indicators.fell = fitness == 0.0;
   r.worker = "test";
   return r;
 }
@@ -82,8 +85,9 @@ TEST(Store, MigratesFromEveryEarlierVersion) {
     EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM sqlite_master WHERE name='evaluations_by_fitness'"), 1);
     const auto row = store->Best(id);
     ASSERT_TRUE(row);
-    EXPECT_EQ(row->fitness, 0.5);
-    EXPECT_EQ(row->foot_slip_mps, 0.0);  // columns added later default sensibly
+    EXPECT_EQ(row->result.fitness, 0.5);
+    EXPECT_EQ(row->result.indicators.foot_slip_mps, 0.0);  // columns added later default sensibly
+    EXPECT_EQ(row->result.physics_steps, 0);
     EXPECT_TRUE(row->conditions_json.empty());
   }
 }
@@ -116,21 +120,30 @@ TEST(Store, ExperimentLifecycle) {
   auto row = store->GetExperiment(a);
   ASSERT_TRUE(row);
   EXPECT_EQ(row->name, "first");
-  EXPECT_EQ(row->status, "queued");
+  EXPECT_EQ(row->status, ExperimentStatus::kQueued);
   EXPECT_EQ(row->config_json, R"({"x":1})");
   EXPECT_FALSE(row->best_fitness);
-  store->SetStatus(a, "running");
+  EXPECT_TRUE(store->Transition(a, {ExperimentStatus::kQueued}, ExperimentStatus::kRunning));
   EXPECT_FALSE(store->GetExperiment(a)->started_at.empty());
-  store->SetStatus(a, "failed", "boom");
+  EXPECT_TRUE(store->Transition(a, {ExperimentStatus::kRunning}, ExperimentStatus::kFailed, "boom"));
   row = store->GetExperiment(a);
   EXPECT_EQ(row->error, "boom");
   EXPECT_FALSE(row->finished_at.empty());
-  EXPECT_EQ(store->ListExperiments("", 10, 0).front().id, b);
-  EXPECT_EQ(store->ListExperiments("failed", 10, 0).size(), 1u);
-  EXPECT_EQ(store->CountExperiments("queued"), 1);
-  EXPECT_EQ(store->ExperimentsWithStatus({"queued", "failed"}), (std::vector<std::int64_t>{a, b}));
-  EXPECT_THROW(store->SetStatus(a, "paused"), Error);
-  EXPECT_THROW(store->SetStatus(999, "running"), Error);
+  EXPECT_EQ(store->ListExperiments(std::nullopt, 10, 0).front().id, b);
+  EXPECT_EQ(store->ListExperiments(ExperimentStatus::kFailed, 10, 0).size(), 1u);
+  EXPECT_EQ(store->CountExperiments(ExperimentStatus::kQueued), 1);
+  EXPECT_EQ(store->CountExperimentsByStatus(),
+            (std::map<ExperimentStatus, std::int64_t>{{ExperimentStatus::kQueued, 1}, {ExperimentStatus::kFailed, 1}}));
+  EXPECT_EQ(store->ExperimentsWithStatus({ExperimentStatus::kQueued, ExperimentStatus::kFailed}),
+            (std::vector<std::int64_t>{a, b}));
+  // A guarded transition from a state the experiment is not in changes nothing.
+  EXPECT_FALSE(store->Transition(a, {ExperimentStatus::kRunning}, ExperimentStatus::kCompleted));
+  EXPECT_EQ(store->GetExperiment(a)->status, ExperimentStatus::kFailed);
+  // Resuming a failed experiment clears its error and finish time.
+  EXPECT_TRUE(store->Transition(a, {ExperimentStatus::kFailed}, ExperimentStatus::kRunning));
+  EXPECT_TRUE(store->GetExperiment(a)->error.empty());
+  EXPECT_TRUE(store->GetExperiment(a)->finished_at.empty());
+  EXPECT_THROW(store->Transition(999, {ExperimentStatus::kQueued}, ExperimentStatus::kRunning), Error);
   EXPECT_FALSE(store->GetExperiment(999));
 }
 
@@ -147,7 +160,7 @@ TEST(Store, EvaluationsAreStoredExactlyOnce) {
   EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM evaluations"), 2);
   const auto gen = store->GenerationEvaluations(id, 0);
   ASSERT_EQ(gen.size(), 2u);
-  EXPECT_EQ(gen[0].fitness, 0.25);
+  EXPECT_EQ(gen[0].result.fitness, 0.25);
   EXPECT_EQ(gen[0].genes[3], 0.1 * 3 + 1.0 / 3.0);  // full double precision
   EXPECT_EQ(store->Best(id)->individual, 1);
   EXPECT_EQ(*store->GetExperiment(id)->best_fitness, 0.5);
@@ -172,10 +185,10 @@ TEST(Store, EvaluationQueries) {
   q.limit = 3;
   const auto top = store->Evaluations(id, q);
   ASSERT_EQ(top.size(), 3u);
-  EXPECT_NEAR(top[0].fitness, 0.8, 1e-12);
-  EXPECT_GE(top[1].fitness, top[2].fitness);
+  EXPECT_NEAR(top[0].result.fitness, 0.8, 1e-12);
+  EXPECT_GE(top[1].result.fitness, top[2].result.fitness);
   q.offset = 3;
-  EXPECT_LT(store->Evaluations(id, q)[0].fitness, top[2].fitness + 1e-12);
+  EXPECT_LT(store->Evaluations(id, q)[0].result.fitness, top[2].result.fitness + 1e-12);
   EvaluationQuery fell;
   fell.fell = true;
   EXPECT_EQ(store->CountEvaluations(id, fell), 4);
@@ -199,6 +212,57 @@ TEST(Store, GenerationsAreIdempotent) {
   const auto gens = store->Generations(id);
   ASSERT_EQ(gens.size(), 1u);
   EXPECT_EQ(gens[0].best_fitness, 0.9);
+}
+
+// Every indicator of the table has its own column, written and read back exactly: each gets a
+// distinct value, checked through the row and through plain SQL by the indicator's name.
+TEST(Store, EveryIndicatorHasAColumn) {
+  TempDir dir;
+  const auto path = dir.File("a.sqlite");
+  auto store = Store::Open(path);
+  const auto id = store->CreateExperiment("e", "ga", "{}", 1, 1);
+  EvaluationRow r = Eval(id, 0, 0, 0.0);
+  double v = 1.0;
+  for (const auto& spec : sim::kIndicators) {
+    spec.set(r.result, spec.kind == sim::IndicatorKind::kFlag ? 1.0 : (v += 1.0) + (spec.kind == sim::IndicatorKind::kReal ? 0.25 : 0.0));
+  }
+  ASSERT_TRUE(store->InsertEvaluation(r));
+  const auto back = store->GenerationEvaluations(id, 0).at(0);
+  v = 1.0;
+  for (const auto& spec : sim::kIndicators) {
+    const double want = spec.kind == sim::IndicatorKind::kFlag ? 1.0 : (v += 1.0) + (spec.kind == sim::IndicatorKind::kReal ? 0.25 : 0.0);
+    EXPECT_EQ(spec.get(back.result), want) << spec.name;
+    if (spec.kind != sim::IndicatorKind::kReal) {
+      EXPECT_EQ(QueryInt(path, "SELECT " + std::string(spec.name) + " FROM evaluations"), static_cast<std::int64_t>(want))
+          << spec.name;
+    }
+  }
+}
+
+// A cancel racing a run's completion: whichever guarded transition lands first wins, and the
+// other changes nothing, however the two connections interleave.
+TEST(Store, CancelRacingCompletionNeverOverwritesIt) {
+  TempDir dir;
+  const auto path = dir.File("a.sqlite");
+  auto a = Store::Open(path);
+  auto b = Store::Open(path);
+  int cancels_won = 0, completions_won = 0;
+  for (int i = 0; i < 100; ++i) {
+    const auto id = a->CreateExperiment("race", "ga", "{}", 1, 1);
+    ASSERT_TRUE(a->Transition(id, {ExperimentStatus::kQueued}, ExperimentStatus::kRunning));
+    bool completed = false, cancelled = false;
+    std::thread runner([&] { completed = a->Transition(id, {ExperimentStatus::kRunning}, ExperimentStatus::kCompleted); });
+    std::thread canceller([&] {
+      cancelled = b->Transition(id, {ExperimentStatus::kQueued, ExperimentStatus::kRunning}, ExperimentStatus::kCancelled);
+    });
+    runner.join();
+    canceller.join();
+    ASSERT_NE(completed, cancelled) << "exactly one transition wins";
+    const auto final_status = a->GetExperiment(id)->status;
+    EXPECT_EQ(final_status, completed ? ExperimentStatus::kCompleted : ExperimentStatus::kCancelled);
+    (completed ? completions_won : cancels_won)++;
+  }
+  EXPECT_EQ(cancels_won + completions_won, 100);
 }
 
 }  // namespace evogait::store

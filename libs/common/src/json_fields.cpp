@@ -108,6 +108,11 @@ nlohmann::json ParseJson(std::string_view text, std::string_view what) {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     ThrowInvalid(std::string(what) + ": malformed JSON (" + e.what() + ")");
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double (1e400) is bad input, not a server error.
+    ThrowInvalid(std::string(what) + ": a number is out of range (" + e.what() + ")");
+  } catch (const nlohmann::json::exception& e) {
+    ThrowInvalid(std::string(what) + ": invalid JSON (" + e.what() + ")");
   }
 }
 

@@ -52,8 +52,8 @@ void OptimizerOptions::Validate(const SearchSpace& space) const {
       const Dimension& dim = space.dims[d];
       if (!std::isfinite(p[d])) ThrowInvalid(name + "." + dim.name + ": must be finite");
       if (!dim.fixed && (p[d] < dim.min || p[d] > dim.max)) {
-        ThrowInvalid(name + "." + dim.name + ": " + std::to_string(p[d]) + " is outside [" +
-                     std::to_string(dim.min) + ", " + std::to_string(dim.max) + "]");
+        ThrowInvalid(name + "." + dim.name + ": " + FormatNumber(p[d]) + " is outside [" +
+                     FormatNumber(dim.min) + ", " + FormatNumber(dim.max) + "]");
       }
     }
   }

@@ -60,8 +60,8 @@ void SearchSpace::Validate() const {
       const bool inside =
           dim.periodic ? (f >= dim.min && f < dim.max) : (f >= dim.min && f <= dim.max);
       if (!inside) {
-        ThrowInvalid(dim.name + ".fixed: " + std::to_string(f) + " is outside [" +
-                     std::to_string(dim.min) + ", " + std::to_string(dim.max) +
+        ThrowInvalid(dim.name + ".fixed: " + FormatNumber(f) + " is outside [" +
+                     FormatNumber(dim.min) + ", " + FormatNumber(dim.max) +
                      (dim.periodic ? ")" : "]"));
       }
     }

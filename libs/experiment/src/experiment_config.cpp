@@ -68,7 +68,7 @@ void Validate(const ExperimentConfig& c) {
     auto it = std::find_if(specs.begin(), specs.end(), [&](const gait::GeneSpec& s) { return s.key == key; });
     if (it == specs.end()) ThrowInvalid("fixed_genes." + key + ": unknown gene");
     if (!std::isfinite(value) || value < it->min || value > it->max)
-      ThrowInvalid("fixed_genes." + key + ": outside [" + std::to_string(it->min) + ", " + std::to_string(it->max) + "]");
+      ThrowInvalid("fixed_genes." + key + ": outside [" + FormatNumber(it->min) + ", " + FormatNumber(it->max) + "]");
   }
   if (static_cast<int>(c.initial_genomes.size()) > c.population_size)
     ThrowInvalid("initial_genomes: more genomes than population_size");

@@ -33,43 +33,11 @@ store::EvaluationRow MakeRow(std::int64_t experiment_id, const EvaluationJob& jo
   r.generation = job.generation;
   r.individual = job.individual;
   r.genes = gait::ToVector(job.genome);
-  const auto& i = out.result.indicators;
-  r.distance_m = i.distance_m;
-  r.speed_mps = i.speed_mps;
-  r.lateral_deviation_m = i.lateral_deviation_m;
-  r.accumulated_deviation_m = i.accumulated_deviation_m;
-  r.fell = i.fell;
-  r.fall_time_s = i.fall_time_s;
-  r.gait_time_s = i.gait_time_s;
-  r.max_tilt_deg = i.max_tilt_deg;
-  r.min_torso_height_m = i.min_torso_height_m;
-  r.fitness = out.result.fitness;
-  r.sim_time_s = out.result.sim_time_s;
+  r.result = out.result;
   r.wall_time_s = out.wall_time_s;
   r.worker = out.worker;
-  r.foot_slip_mps = i.foot_slip_mps;
-  r.flight_share = i.flight_share;
   r.conditions_json = out.conditions_json;
   return r;
-}
-
-sim::TrialResult ResultFromRow(const store::EvaluationRow& r) {
-  sim::TrialResult t;
-  auto& i = t.indicators;
-  i.distance_m = r.distance_m;
-  i.speed_mps = r.speed_mps;
-  i.lateral_deviation_m = r.lateral_deviation_m;
-  i.accumulated_deviation_m = r.accumulated_deviation_m;
-  i.fell = r.fell;
-  i.fall_time_s = r.fall_time_s;
-  i.gait_time_s = r.gait_time_s;
-  i.max_tilt_deg = r.max_tilt_deg;
-  i.min_torso_height_m = r.min_torso_height_m;
-  i.foot_slip_mps = r.foot_slip_mps;
-  i.flight_share = r.flight_share;
-  t.fitness = r.fitness;
-  t.sim_time_s = r.sim_time_s;
-  return t;
 }
 
 RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evaluator, const RunHooks& hooks) {
@@ -79,10 +47,16 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
   try {
     config = ExperimentConfigFromJson(ParseJson(row->config_json, "stored configuration"));
   } catch (const Error& e) {
-    store.SetStatus(id, "failed", std::string("invalid stored configuration: ") + e.what());
+    store.Transition(id, {store::ExperimentStatus::kQueued, store::ExperimentStatus::kRunning},
+                     store::ExperimentStatus::kFailed, std::string("invalid stored configuration: ") + e.what());
     throw;
   }
-  store.SetStatus(id, "running");
+  // Queued, interrupted while running, or failed and resumed; a cancelled or completed
+  // experiment is not started again.
+  if (!store.Transition(id, {store::ExperimentStatus::kQueued, store::ExperimentStatus::kRunning,
+                             store::ExperimentStatus::kFailed},
+                        store::ExperimentStatus::kRunning))
+    return RunOutcome::kStopped;
   auto optimizer = MakeOptimizer(config);
   const evolve::SearchSpace space = MakeSearchSpace(config);
   std::map<GeneKey, store::EvaluationRow> known;  // every genome evaluated so far
@@ -113,7 +87,7 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
         const std::string msg = "stored evaluation (generation " + std::to_string(g) + ", individual " +
                                 std::to_string(stored.individual) +
                                 ") differs from the replayed optimiser: the configuration or the program changed";
-        store.SetStatus(id, "failed", msg);
+        store.Transition(id, {store::ExperimentStatus::kRunning}, store::ExperimentStatus::kFailed, msg);
         throw Error(ErrorCode::kFailedPrecondition, msg);
       }
       rows[k] = stored;
@@ -152,7 +126,7 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
         store::EvaluationRow r = MakeRow(id, jobs[j], out);
         if (store.InsertEvaluation(r)) ++progress.done;
         rows[static_cast<std::size_t>(jobs[j].individual)] = r;
-        progress.best_fitness = std::max(progress.best_fitness, r.fitness);
+        progress.best_fitness = std::max(progress.best_fitness, r.result.fitness);
         ++done_here;
         report();
         if (hooks.should_stop && hooks.should_stop()) throw StopRequested{};
@@ -162,9 +136,9 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
     }
     std::vector<double> fitness;
     for (std::size_t k = 0; k < points.size(); ++k) {
-      fitness.push_back(rows[k]->fitness);
+      fitness.push_back(rows[k]->result.fitness);
       known.emplace(KeyOf(points[k]), *rows[k]);
-      progress.best_fitness = std::max(progress.best_fitness, rows[k]->fitness);
+      progress.best_fitness = std::max(progress.best_fitness, rows[k]->result.fitness);
     }
     optimizer->Tell(points, fitness);
     const auto stats = evolve::Summarise(space, g, points, fitness);
@@ -172,7 +146,9 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
                             static_cast<int>(points.size()), ""});
     report();
   }
-  store.SetStatus(id, "completed");
+  // A cancel that landed while the last trials finished wins: completed never overwrites it.
+  if (!store.Transition(id, {store::ExperimentStatus::kRunning}, store::ExperimentStatus::kCompleted))
+    return RunOutcome::kStopped;
   return RunOutcome::kCompleted;
 }
 
@@ -181,12 +157,8 @@ nlohmann::json EvaluationToJson(const store::EvaluationRow& r) {
           {"generation", r.generation},
           {"individual", r.individual},
           {"genome", gait::ToJson(gait::FromVector(r.genes))},
-          {"indicators", [&] {
-             auto j = sim::ToJson(ResultFromRow(r));
-             j.erase("physics_steps");  // not stored
-             return j;
-           }()},
-          {"fitness", r.fitness},
+          {"indicators", sim::ToJson(r.result)},
+          {"fitness", r.result.fitness},
           {"wall_time_s", r.wall_time_s},
           {"worker", r.worker},
           {"conditions", r.conditions_json.empty() ? nlohmann::json(nullptr) : ParseJson(r.conditions_json, "conditions")},
@@ -198,7 +170,7 @@ nlohmann::json Summary(const store::Store& store, std::int64_t id) {
   if (!row) throw Error(ErrorCode::kNotFound, "experiment " + std::to_string(id) + " does not exist");
   nlohmann::json j = {{"experiment_id", id},
                       {"name", row->name},
-                      {"status", row->status},
+                      {"status", store::ToString(row->status)},
                       {"evaluations", row->evaluations_done},
                       {"evaluations_total", row->evaluations_total}};
   if (!row->error.empty()) j["error"] = row->error;

@@ -72,8 +72,8 @@ static void ValidateNamed(const Genome& g, std::string_view path) {
     const std::string name = JoinPath(path, specs[i].key);
     if (!std::isfinite(v[i])) ThrowInvalid(name + ": must be a finite number");
     if (v[i] < specs[i].min || v[i] > specs[i].max) {
-      ThrowInvalid(name + ": " + std::to_string(v[i]) + " is outside [" +
-                   std::to_string(specs[i].min) + ", " + std::to_string(specs[i].max) + "]");
+      ThrowInvalid(name + ": " + FormatNumber(v[i]) + " is outside [" +
+                   FormatNumber(specs[i].min) + ", " + FormatNumber(specs[i].max) + "]");
     }
   }
 }

@@ -10,8 +10,8 @@ namespace {
 
 void RequireRange(double v, double lo, double hi, const std::string& name) {
   if (!std::isfinite(v) || v < lo || v > hi) {
-    ThrowInvalid(name + ": " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
-                 std::to_string(hi) + "]");
+    ThrowInvalid(name + ": " + FormatNumber(v) + " is outside [" + FormatNumber(lo) + ", " +
+                 FormatNumber(hi) + "]");
   }
 }
 

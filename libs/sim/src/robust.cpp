@@ -2,145 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
-#include <random>
 
 #include "evogait/common/error.h"
-#include "evogait/common/hash.h"
-#include "evogait/common/json_fields.h"
 #include "evogait/sim/fitness.h"
 #include "evogait/sim/trial_json.h"
 
 namespace evogait::sim {
-namespace {
-
-// Portable uniform in [0, 1) from the raw 64-bit output.
-double U01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-double Uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * U01(rng); }
-
-}  // namespace
-
-std::uint64_t ConditionSeed(std::uint64_t seed, ConditionStream stream, int index) {
-  return SplitMix64(SplitMix64(seed ^ static_cast<std::uint64_t>(stream)) + static_cast<std::uint64_t>(index));
-}
-
-std::vector<Condition> SampleConditions(const ConditionRanges& r, int n, std::uint64_t seed, ConditionStream stream,
-                                        int bodies, double duration_s) {
-  std::vector<Condition> out;
-  for (int i = 0; i < n; ++i) {
-    std::mt19937_64 rng(ConditionSeed(seed, stream, i));
-    Condition c;
-    c.time_step_s = r.time_steps_s[static_cast<std::size_t>(U01(rng) * static_cast<double>(r.time_steps_s.size()))];
-    c.solver_iterations =
-        r.solver_iterations[static_cast<std::size_t>(U01(rng) * static_cast<double>(r.solver_iterations.size()))];
-    c.foot_friction = Uniform(rng, r.foot_friction_min, r.foot_friction_max);
-    c.servo_gain_scale = Uniform(rng, 1.0 - r.servo_gain_spread, 1.0 + r.servo_gain_spread);
-    for (int b = 0; b < bodies; ++b) c.body_mass_scale.push_back(Uniform(rng, 1.0 - r.mass_spread, 1.0 + r.mass_spread));
-    c.push_impulse_n_s = Uniform(rng, 0.0, r.push_max_n_s);
-    c.push_direction_rad = Uniform(rng, -std::numbers::pi, std::numbers::pi);
-    c.push_time_s = Uniform(rng, std::min(2.0, duration_s), std::max(std::min(2.0, duration_s), duration_s - 1.0));
-    c.slope_deg = Uniform(rng, -r.slope_max_deg, r.slope_max_deg);
-    out.push_back(c);
-  }
-  return out;
-}
-
-void Validate(const ConditionRanges& r, std::string_view path) {
-  const std::string p(path);
-  if (r.time_steps_s.empty()) ThrowInvalid(JoinPath(p, "time_steps_s") + ": needs at least one step");
-  for (double s : r.time_steps_s)
-    if (!(s >= 1e-5 && s <= 0.01)) ThrowInvalid(JoinPath(p, "time_steps_s") + ": steps must be in [1e-5, 0.01] s");
-  if (r.solver_iterations.empty()) ThrowInvalid(JoinPath(p, "solver_iterations") + ": needs at least one value");
-  for (int it : r.solver_iterations)
-    if (it < 1 || it > 1000) ThrowInvalid(JoinPath(p, "solver_iterations") + ": values must be in [1, 1000]");
-  if (!(r.foot_friction_min >= 0.0 && r.foot_friction_min <= r.foot_friction_max && r.foot_friction_max <= 10.0))
-    ThrowInvalid(JoinPath(p, "foot_friction_min") + ": need 0 <= min <= max <= 10");
-  if (!(r.mass_spread >= 0.0 && r.mass_spread <= 0.5)) ThrowInvalid(JoinPath(p, "mass_spread") + ": must be in [0, 0.5]");
-  if (!(r.servo_gain_spread >= 0.0 && r.servo_gain_spread <= 0.9))
-    ThrowInvalid(JoinPath(p, "servo_gain_spread") + ": must be in [0, 0.9]");
-  if (!(r.push_max_n_s >= 0.0 && r.push_max_n_s <= 20.0)) ThrowInvalid(JoinPath(p, "push_max_n_s") + ": must be in [0, 20]");
-  if (!(r.slope_max_deg >= 0.0 && r.slope_max_deg <= 15.0)) ThrowInvalid(JoinPath(p, "slope_max_deg") + ": must be in [0, 15]");
-}
-
-TrialOptions Apply(const TrialOptions& base, const Condition& c) {
-  TrialOptions o = base;
-  o.physics.time_step_s = c.time_step_s;
-  o.physics.solver_iterations = c.solver_iterations;
-  o.physics.foot_friction = c.foot_friction;
-  o.physics.body_mass_scale = c.body_mass_scale;
-  o.physics.push_impulse_n_s = c.push_impulse_n_s;
-  o.physics.push_direction_rad = c.push_direction_rad;
-  o.physics.push_time_s = c.push_time_s;
-  o.physics.slope_deg = c.slope_deg;
-  o.servo.position_gain_per_s = base.servo.position_gain_per_s * c.servo_gain_scale;
-  // The control period must stay a whole number of steps (10 ms at 1 or 2 ms).
-  return o;
-}
-
-nlohmann::json ToJson(const Condition& c) {
-  return {{"time_step_s", c.time_step_s},       {"solver_iterations", c.solver_iterations},
-          {"foot_friction", c.foot_friction},   {"servo_gain_scale", c.servo_gain_scale},
-          {"body_mass_scale", c.body_mass_scale}, {"push_impulse_n_s", c.push_impulse_n_s},
-          {"push_direction_rad", c.push_direction_rad}, {"push_time_s", c.push_time_s},
-          {"slope_deg", c.slope_deg}};
-}
-
-double AggregateFitness(const std::vector<double>& f, Aggregate how, double k) {
-  if (f.empty()) return 0.0;
-  if (how == Aggregate::kWorst) return *std::min_element(f.begin(), f.end());
-  double mean = 0.0;
-  for (double x : f) mean += x;
-  mean /= static_cast<double>(f.size());
-  double var = 0.0;
-  for (double x : f) var += (x - mean) * (x - mean);
-  var /= static_cast<double>(f.size());
-  return std::max(0.0, mean - k * std::sqrt(var));
-}
-
-RobustOptions RobustOptionsFromJson(const nlohmann::json& j, std::string_view path) {
-  const std::string p(path);
-  RequireObjectWithKeys(j, p, {"conditions", "aggregate", "k", "ranges"});
-  RobustOptions r;
-  long long n = 0;
-  ReadOptionalInt(j, "conditions", p, n);
-  if (n < 0 || n > 100) ThrowInvalid(JoinPath(p, "conditions") + ": must be in [0, 100]");
-  r.conditions = static_cast<int>(n);
-  std::string how = "worst";
-  ReadOptionalString(j, "aggregate", p, how);
-  if (how == "worst") r.aggregate = Aggregate::kWorst;
-  else if (how == "mean_minus_k_std") r.aggregate = Aggregate::kMeanMinusKStd;
-  else ThrowInvalid(JoinPath(p, "aggregate") + ": \"" + how + "\" is not one of worst, mean_minus_k_std");
-  ReadOptionalNumber(j, "k", p, r.k);
-  if (!(r.k >= 0.0 && r.k <= 10.0)) ThrowInvalid(JoinPath(p, "k") + ": must be in [0, 10]");
-  if (j.contains("ranges")) {
-    const std::string rp = JoinPath(p, "ranges");
-    const auto& rj = j["ranges"];
-    RequireObjectWithKeys(rj, rp, {"time_steps_s", "solver_iterations", "foot_friction_min", "foot_friction_max",
-                                   "mass_spread", "servo_gain_spread", "push_max_n_s", "slope_max_deg"});
-    ReadOptionalNumberArray(rj, "time_steps_s", rp, r.ranges.time_steps_s);
-    ReadOptionalIntArray(rj, "solver_iterations", rp, r.ranges.solver_iterations);
-    ReadOptionalNumber(rj, "foot_friction_min", rp, r.ranges.foot_friction_min);
-    ReadOptionalNumber(rj, "foot_friction_max", rp, r.ranges.foot_friction_max);
-    ReadOptionalNumber(rj, "mass_spread", rp, r.ranges.mass_spread);
-    ReadOptionalNumber(rj, "servo_gain_spread", rp, r.ranges.servo_gain_spread);
-    ReadOptionalNumber(rj, "push_max_n_s", rp, r.ranges.push_max_n_s);
-    ReadOptionalNumber(rj, "slope_max_deg", rp, r.ranges.slope_max_deg);
-  }
-  Validate(r.ranges, JoinPath(p, "ranges"));
-  return r;
-}
-
-nlohmann::json ToJson(const RobustOptions& r) {
-  const auto& g = r.ranges;
-  return {{"conditions", r.conditions},
-          {"aggregate", r.aggregate == Aggregate::kWorst ? "worst" : "mean_minus_k_std"},
-          {"k", r.k},
-          {"ranges",
-           {{"time_steps_s", g.time_steps_s}, {"solver_iterations", g.solver_iterations},
-            {"foot_friction_min", g.foot_friction_min}, {"foot_friction_max", g.foot_friction_max},
-            {"mass_spread", g.mass_spread}, {"servo_gain_spread", g.servo_gain_spread},
-            {"push_max_n_s", g.push_max_n_s}, {"slope_max_deg", g.slope_max_deg}}}};
-}
 
 nlohmann::json GenomeEvaluation::ConditionsJson() const {
   nlohmann::json a = nlohmann::json::array();
@@ -175,15 +42,6 @@ GenomeEvaluation EvaluateGenome(const SimModel& model, const gait::Genome& genom
     out.summary.sim_time_s += r.sim_time_s;
   }
   return out;
-}
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const auto hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
 }
 
 nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome, const TrialOptions& options,
@@ -229,3 +87,4 @@ nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome,
 }
 
 }  // namespace evogait::sim
+

@@ -1,23 +1,56 @@
 #include "evogait/sim/trial_json.h"
 
+#include "evogait/common/error.h"
+#include "evogait/common/json_fields.h"
+#include "evogait/sim/indicator_table.h"
+
 namespace evogait::sim {
 
 nlohmann::json ToJson(const TrialResult& r) {
-  const Indicators& i = r.indicators;
-  return {{"distance_m", i.distance_m},
-          {"speed_mps", i.speed_mps},
-          {"lateral_deviation_m", i.lateral_deviation_m},
-          {"accumulated_deviation_m", i.accumulated_deviation_m},
-          {"fell", i.fell},
-          {"fall_time_s", i.fall_time_s},
-          {"gait_time_s", i.gait_time_s},
-          {"sim_time_s", r.sim_time_s},
-          {"max_tilt_deg", i.max_tilt_deg},
-          {"min_torso_height_m", i.min_torso_height_m},
-          {"physics_steps", r.physics_steps},
-          {"foot_slip_mps", i.foot_slip_mps},
-          {"flight_share", i.flight_share},
-          {"fitness", r.fitness}};
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& spec : kIndicators) {
+    const double v = spec.get(r);
+    switch (spec.kind) {
+      case IndicatorKind::kFlag:
+        j[std::string(spec.name)] = v != 0.0;
+        break;
+      case IndicatorKind::kCount:
+        j[std::string(spec.name)] = static_cast<long long>(v);
+        break;
+      case IndicatorKind::kReal:
+        j[std::string(spec.name)] = v;
+        break;
+    }
+  }
+  return j;
+}
+
+TrialResult TrialResultFromJson(const nlohmann::json& j, std::string_view path) {
+  if (!j.is_object()) ThrowInvalid(std::string(path.empty() ? "document" : path) + ": expected a JSON object");
+  for (const auto& item : j.items())
+    if (!FindIndicator(item.key())) ThrowInvalid(JoinPath(path, item.key()) + ": unknown indicator");
+  TrialResult r;
+  for (const auto& spec : kIndicators) {
+    const std::string name = JoinPath(path, spec.name);
+    auto it = j.find(std::string(spec.name));
+    if (it == j.end()) ThrowInvalid(name + ": missing indicator");
+    switch (spec.kind) {
+      case IndicatorKind::kFlag:
+        if (!it->is_boolean()) ThrowInvalid(name + ": expected true or false");
+        spec.set(r, it->get<bool>() ? 1.0 : 0.0);
+        break;
+      case IndicatorKind::kCount: {
+        long long v = 0;
+        ReadOptionalInt(j, spec.name, path, v);
+        spec.set(r, static_cast<double>(v));
+        break;
+      }
+      case IndicatorKind::kReal:
+        spec.set(r, ReadNumber(j, spec.name, path));
+        break;
+    }
+  }
+  return r;
 }
 
 nlohmann::json ToJson(const Trajectory& t) {

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "evogait/common/error.h"
+#include "evogait/sim/indicator_table.h"
 #include "migrations.h"
 
 namespace evogait::store {
@@ -56,38 +57,51 @@ class Stmt {
   sqlite3_stmt* s_ = nullptr;
 };
 
-constexpr std::string_view kEvaluationColumns =
-    "id, experiment_id, generation, individual, frequency_hz, hip_pitch_amplitude_deg, "
-    "hip_pitch_offset_deg, knee_pitch_amplitude_deg, knee_pitch_phase_rad, knee_pitch_offset_deg, "
-    "ankle_pitch_amplitude_deg, ankle_pitch_phase_rad, ankle_pitch_offset_deg, swing_amplitude, "
-    "distance_m, speed_mps, lateral_deviation_m, accumulated_deviation_m, fell, fall_time_s, "
-    "gait_time_s, max_tilt_deg, min_torso_height_m, fitness, sim_time_s, wall_time_s, worker, "
-    "created_at, foot_slip_mps, flight_share, COALESCE(conditions, '')";
+// The columns of an evaluation row: identity and genes, then one column per indicator (in
+// the order of sim::kIndicators), then the bookkeeping columns.
+const std::string& EvaluationColumns() {
+  static const std::string columns = [] {
+    std::string c = "id, experiment_id, generation, individual";
+    for (auto g : GeneColumns()) c.append(", ").append(g);
+    for (const auto& spec : sim::kIndicators) c.append(", ").append(spec.name);
+    c += ", wall_time_s, worker, created_at, COALESCE(conditions, '')";
+    return c;
+  }();
+  return columns;
+}
+
+void BindIndicator(Stmt& s, int i, const sim::IndicatorSpec& spec, const sim::TrialResult& r) {
+  const double v = spec.get(r);
+  switch (spec.kind) {
+    case sim::IndicatorKind::kFlag:
+      s.Bind(i, v != 0.0 ? 1 : 0);
+      break;
+    case sim::IndicatorKind::kCount:
+      s.Bind(i, static_cast<std::int64_t>(v));
+      break;
+    case sim::IndicatorKind::kReal:
+      s.Bind(i, v);
+      break;
+  }
+}
+
+double ReadIndicator(const Stmt& s, int c, const sim::IndicatorSpec& spec) {
+  return spec.kind == sim::IndicatorKind::kReal ? s.Real(c) : static_cast<double>(s.Int(c));
+}
 
 EvaluationRow ReadEvaluation(const Stmt& s) {
   EvaluationRow r;
-  r.id = s.Int(0);
-  r.experiment_id = s.Int(1);
-  r.generation = static_cast<int>(s.Int(2));
-  r.individual = static_cast<int>(s.Int(3));
-  for (std::size_t g = 0; g < kGenes; ++g) r.genes[g] = s.Real(4 + static_cast<int>(g));
-  r.distance_m = s.Real(14);
-  r.speed_mps = s.Real(15);
-  r.lateral_deviation_m = s.Real(16);
-  r.accumulated_deviation_m = s.Real(17);
-  r.fell = s.Int(18) != 0;
-  r.fall_time_s = s.Real(19);
-  r.gait_time_s = s.Real(20);
-  r.max_tilt_deg = s.Real(21);
-  r.min_torso_height_m = s.Real(22);
-  r.fitness = s.Real(23);
-  r.sim_time_s = s.Real(24);
-  r.wall_time_s = s.Real(25);
-  r.worker = s.Text(26);
-  r.created_at = s.Text(27);
-  r.foot_slip_mps = s.Real(28);
-  r.flight_share = s.Real(29);
-  r.conditions_json = s.Text(30);
+  int c = 0;
+  r.id = s.Int(c++);
+  r.experiment_id = s.Int(c++);
+  r.generation = static_cast<int>(s.Int(c++));
+  r.individual = static_cast<int>(s.Int(c++));
+  for (std::size_t g = 0; g < kGenes; ++g) r.genes[g] = s.Real(c++);
+  for (const auto& spec : sim::kIndicators) spec.set(r.result, ReadIndicator(s, c++, spec));
+  r.wall_time_s = s.Real(c++);
+  r.worker = s.Text(c++);
+  r.created_at = s.Text(c++);
+  r.conditions_json = s.Text(c++);
   return r;
 }
 
@@ -96,7 +110,8 @@ constexpr std::string_view kExperimentSelect =
     "e.evaluations_total, "
     "(SELECT COUNT(*) FROM evaluations v WHERE v.experiment_id = e.id), "
     "(SELECT MAX(fitness) FROM evaluations v WHERE v.experiment_id = e.id), "
-    "e.created_at, COALESCE(e.started_at, ''), COALESCE(e.finished_at, '') FROM experiments e ";
+    "e.created_at, COALESCE(e.started_at, ''), COALESCE(e.finished_at, ''), "
+    "(SELECT COUNT(*) FROM generations g WHERE g.experiment_id = e.id) FROM experiments e ";
 
 ExperimentRow ReadExperiment(const Stmt& s) {
   ExperimentRow r;
@@ -105,7 +120,7 @@ ExperimentRow ReadExperiment(const Stmt& s) {
   r.algorithm = s.Text(2);
   r.config_json = s.Text(3);
   r.seed = s.Int(4);
-  r.status = s.Text(5);
+  r.status = ExperimentStatusFromString(s.Text(5)).value_or(ExperimentStatus::kFailed);
   r.error = s.Text(6);
   r.evaluations_total = s.Int(7);
   r.evaluations_done = s.Int(8);
@@ -113,16 +128,13 @@ ExperimentRow ReadExperiment(const Stmt& s) {
   r.created_at = s.Text(10);
   r.started_at = s.Text(11);
   r.finished_at = s.Text(12);
+  r.generations_done = s.Int(13);
   return r;
 }
 
-bool ValidStatus(const std::string& s) {
-  return s == "queued" || s == "running" || s == "completed" || s == "cancelled" || s == "failed";
-}
 
 std::string OrderColumn(const std::string& c) {
-  for (const char* ok : {"id", "fitness", "speed_mps", "distance_m", "lateral_deviation_m",
-                         "accumulated_deviation_m", "generation", "wall_time_s"})
+  for (auto ok : SortColumns())
     if (c == ok) return c;
   ThrowInvalid("order_by: unknown column \"" + c + "\"");
 }
@@ -136,6 +148,41 @@ const std::array<std::string_view, kGenes>& GeneColumns() {
       "ankle_pitch_amplitude_deg", "ankle_pitch_phase_rad", "ankle_pitch_offset_deg",
       "swing_amplitude"};
   return c;
+}
+
+std::string_view ToString(ExperimentStatus s) {
+  switch (s) {
+    case ExperimentStatus::kQueued:
+      return "queued";
+    case ExperimentStatus::kRunning:
+      return "running";
+    case ExperimentStatus::kCompleted:
+      return "completed";
+    case ExperimentStatus::kCancelled:
+      return "cancelled";
+    case ExperimentStatus::kFailed:
+      return "failed";
+  }
+  return "failed";
+}
+
+std::optional<ExperimentStatus> ExperimentStatusFromString(std::string_view text) {
+  for (ExperimentStatus s : kExperimentStatuses)
+    if (ToString(s) == text) return s;
+  return std::nullopt;
+}
+
+bool IsFinal(ExperimentStatus s) {
+  return s == ExperimentStatus::kCompleted || s == ExperimentStatus::kCancelled || s == ExperimentStatus::kFailed;
+}
+
+const std::vector<std::string_view>& SortColumns() {
+  static const std::vector<std::string_view> columns = [] {
+    std::vector<std::string_view> c = {"id", "generation", "individual", "wall_time_s"};
+    for (const auto& spec : sim::kIndicators) c.push_back(spec.name);
+    return c;
+  }();
+  return columns;
 }
 
 struct Store::Impl {
@@ -228,71 +275,94 @@ std::optional<ExperimentRow> Store::GetExperiment(std::int64_t id) const {
   return ReadExperiment(s);
 }
 
-std::vector<ExperimentRow> Store::ListExperiments(const std::string& status, int limit, int offset) const {
+std::vector<ExperimentRow> Store::ListExperiments(std::optional<ExperimentStatus> status, int limit,
+                                                  int offset) const {
   Stmt s(impl_->db, std::string(kExperimentSelect) +
-                        "WHERE (?1 = '' OR e.status = ?1) ORDER BY e.id DESC LIMIT ?2 OFFSET ?3");
-  s.Bind(1, status).Bind(2, limit).Bind(3, offset);
+                        (status ? "WHERE e.status = ?1 " : "") + "ORDER BY e.id DESC LIMIT ?2 OFFSET ?3");
+  if (status) s.Bind(1, std::string(ToString(*status)));
+  s.Bind(2, limit).Bind(3, offset);
   std::vector<ExperimentRow> out;
   while (s.Step()) out.push_back(ReadExperiment(s));
   return out;
 }
 
-std::int64_t Store::CountExperiments(const std::string& status) const {
-  Stmt s(impl_->db, "SELECT COUNT(*) FROM experiments WHERE (?1 = '' OR status = ?1)");
-  s.Bind(1, status);
+std::int64_t Store::CountExperiments(std::optional<ExperimentStatus> status) const {
+  Stmt s(impl_->db, status ? "SELECT COUNT(*) FROM experiments WHERE status = ?1" : "SELECT COUNT(*) FROM experiments");
+  if (status) s.Bind(1, std::string(ToString(*status)));
   s.Step();
   return s.Int(0);
 }
 
-std::vector<std::int64_t> Store::ExperimentsWithStatus(const std::vector<std::string>& statuses) const {
+std::map<ExperimentStatus, std::int64_t> Store::CountExperimentsByStatus() const {
+  Stmt s(impl_->db, "SELECT status, COUNT(*) FROM experiments GROUP BY status");
+  std::map<ExperimentStatus, std::int64_t> out;
+  while (s.Step())
+    if (auto status = ExperimentStatusFromString(s.Text(0))) out[*status] = s.Int(1);
+  return out;
+}
+
+std::int64_t Store::CountAllEvaluations() const {
+  Stmt s(impl_->db, "SELECT COUNT(*) FROM evaluations");
+  s.Step();
+  return s.Int(0);
+}
+
+std::vector<std::int64_t> Store::ExperimentsWithStatus(const std::vector<ExperimentStatus>& statuses) const {
   std::vector<std::int64_t> out;
   if (statuses.empty()) return out;
   std::string in = "?";
   for (std::size_t i = 1; i < statuses.size(); ++i) in += ", ?";
   Stmt s(impl_->db, "SELECT id FROM experiments WHERE status IN (" + in + ") ORDER BY id");
-  for (std::size_t i = 0; i < statuses.size(); ++i) s.Bind(static_cast<int>(i) + 1, statuses[i]);
+  for (std::size_t i = 0; i < statuses.size(); ++i) s.Bind(static_cast<int>(i) + 1, std::string(ToString(statuses[i])));
   while (s.Step()) out.push_back(s.Int(0));
   return out;
 }
 
-void Store::SetStatus(std::int64_t id, const std::string& status, const std::string& error) {
-  if (!ValidStatus(status)) ThrowInvalid("status: unknown status \"" + status + "\"");
+bool Store::Transition(std::int64_t id, std::initializer_list<ExperimentStatus> from, ExperimentStatus to,
+                       const std::string& error) {
+  std::string in;
+  for (std::size_t i = 0; i < from.size(); ++i) in += (i ? ", ?" : "?") + std::to_string(4 + i);
   Stmt s(impl_->db,
          "UPDATE experiments SET status = ?1, error = NULLIF(?2, ''), "
          "started_at = CASE WHEN ?1 = 'running' AND started_at IS NULL "
          "THEN strftime('%Y-%m-%dT%H:%M:%fZ', 'now') ELSE started_at END, "
          "finished_at = CASE WHEN ?1 IN ('completed', 'cancelled', 'failed') "
-         "THEN strftime('%Y-%m-%dT%H:%M:%fZ', 'now') ELSE finished_at END WHERE id = ?3");
-  s.Bind(1, status).Bind(2, error).Bind(3, id);
+         "THEN strftime('%Y-%m-%dT%H:%M:%fZ', 'now') ELSE NULL END "
+         "WHERE id = ?3 AND status IN (" + in + ")");
+  s.Bind(1, std::string(ToString(to))).Bind(2, error).Bind(3, id);
+  int i = 4;
+  for (ExperimentStatus f : from) s.Bind(i++, std::string(ToString(f)));
   s.Step();
-  if (sqlite3_changes(impl_->db) == 0)
-    throw Error(ErrorCode::kNotFound, "experiment " + std::to_string(id) + " does not exist");
+  if (sqlite3_changes(impl_->db) > 0) return true;
+  if (!GetExperiment(id)) throw Error(ErrorCode::kNotFound, "experiment " + std::to_string(id) + " does not exist");
+  return false;
 }
 
 bool Store::InsertEvaluation(const EvaluationRow& r) {
-  Stmt s(impl_->db,
-         "INSERT OR IGNORE INTO evaluations (experiment_id, generation, individual, frequency_hz, "
-         "hip_pitch_amplitude_deg, hip_pitch_offset_deg, knee_pitch_amplitude_deg, "
-         "knee_pitch_phase_rad, knee_pitch_offset_deg, ankle_pitch_amplitude_deg, "
-         "ankle_pitch_phase_rad, ankle_pitch_offset_deg, swing_amplitude, distance_m, speed_mps, "
-         "lateral_deviation_m, accumulated_deviation_m, fell, fall_time_s, gait_time_s, "
-         "max_tilt_deg, min_torso_height_m, fitness, sim_time_s, wall_time_s, worker, foot_slip_mps, "
-         "flight_share, conditions) VALUES "
-         "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,NULLIF(?, ''))");
-  const double reals[] = {r.distance_m,   r.speed_mps,   r.lateral_deviation_m, r.accumulated_deviation_m};
-  const double after_fell[] = {r.fall_time_s, r.gait_time_s, r.max_tilt_deg,
-                               r.min_torso_height_m, r.fitness, r.sim_time_s, r.wall_time_s};
+  static const std::string sql = [] {
+    std::string columns = "experiment_id, generation, individual";
+    std::string values = "?, ?, ?";
+    for (auto g : GeneColumns()) {
+      columns.append(", ").append(g);
+      values += ", ?";
+    }
+    for (const auto& spec : sim::kIndicators) {
+      columns.append(", ").append(spec.name);
+      values += ", ?";
+    }
+    columns += ", wall_time_s, worker, conditions";
+    values += ", ?, ?, NULLIF(?, '')";
+    return "INSERT OR IGNORE INTO evaluations (" + columns + ") VALUES (" + values + ")";
+  }();
+  Stmt s(impl_->db, sql);
   int i = 1;
   s.Bind(i++, r.experiment_id);
   s.Bind(i++, r.generation);
   s.Bind(i++, r.individual);
   for (double g : r.genes) s.Bind(i++, g);
-  for (double v : reals) s.Bind(i++, v);
-  s.Bind(i++, r.fell ? 1 : 0);
-  for (double v : after_fell) s.Bind(i++, v);
+  for (const auto& spec : sim::kIndicators) BindIndicator(s, i++, spec, r.result);
+  s.Bind(i++, r.wall_time_s);
   s.Bind(i++, r.worker);
-  s.Bind(i++, r.foot_slip_mps);
-  s.Bind(i++, r.flight_share);
   s.Bind(i++, r.conditions_json);
   const int rc = s.StepResult();
   if (rc != SQLITE_DONE) Fail(impl_->db, "insert evaluation");
@@ -322,7 +392,7 @@ void BindFilters(Stmt& s, std::int64_t experiment_id, const EvaluationQuery& q) 
 
 std::vector<EvaluationRow> Store::Evaluations(std::int64_t experiment_id, const EvaluationQuery& q) const {
   const std::string order = OrderColumn(q.order_by);
-  Stmt s(impl_->db, "SELECT " + std::string(kEvaluationColumns) + " FROM evaluations" + Where(q) + " ORDER BY " +
+  Stmt s(impl_->db, "SELECT " + EvaluationColumns() + " FROM evaluations" + Where(q) + " ORDER BY " +
                         order + (q.descending ? " DESC" : " ASC") + (order == "id" ? "" : ", id ASC") +
                         " LIMIT ?5 OFFSET ?6");
   BindFilters(s, experiment_id, q);
@@ -351,7 +421,7 @@ double Store::RecentEvaluationRate(std::int64_t experiment_id, double window_s, 
 }
 
 std::vector<EvaluationRow> Store::GenerationEvaluations(std::int64_t experiment_id, int generation) const {
-  Stmt s(impl_->db, "SELECT " + std::string(kEvaluationColumns) +
+  Stmt s(impl_->db, "SELECT " + EvaluationColumns() +
                         " FROM evaluations WHERE experiment_id = ? AND generation = ? ORDER BY individual");
   s.Bind(1, experiment_id).Bind(2, generation);
   std::vector<EvaluationRow> out;
@@ -360,7 +430,7 @@ std::vector<EvaluationRow> Store::GenerationEvaluations(std::int64_t experiment_
 }
 
 std::optional<EvaluationRow> Store::Best(std::int64_t experiment_id) const {
-  Stmt s(impl_->db, "SELECT " + std::string(kEvaluationColumns) +
+  Stmt s(impl_->db, "SELECT " + EvaluationColumns() +
                         " FROM evaluations WHERE experiment_id = ? ORDER BY fitness DESC, id ASC LIMIT 1");
   s.Bind(1, experiment_id);
   if (!s.Step()) return std::nullopt;
@@ -368,7 +438,7 @@ std::optional<EvaluationRow> Store::Best(std::int64_t experiment_id) const {
 }
 
 std::optional<EvaluationRow> Store::GetEvaluation(std::int64_t evaluation_id) const {
-  Stmt s(impl_->db, "SELECT " + std::string(kEvaluationColumns) + " FROM evaluations WHERE id = ?");
+  Stmt s(impl_->db, "SELECT " + EvaluationColumns() + " FROM evaluations WHERE id = ?");
   s.Bind(1, evaluation_id);
   if (!s.Step()) return std::nullopt;
   return ReadEvaluation(s);

@@ -1,5 +1,7 @@
 #include "evogait/dds/convert.h"
 
+#include "evogait/sim/indicator_table.h"
+
 namespace evogait::dds {
 
 msg::GaitGenes ToMsg(const gait::Genome& g) {
@@ -33,41 +35,81 @@ gait::Genome FromMsg(const msg::GaitGenes& m) {
 }
 
 void FillResult(const sim::TrialResult& r, msg::EvaluationResult& m) {
-  const auto& i = r.indicators;
-  m.distance_m(i.distance_m);
-  m.speed_mps(i.speed_mps);
-  m.lateral_deviation_m(i.lateral_deviation_m);
-  m.accumulated_deviation_m(i.accumulated_deviation_m);
-  m.fell(i.fell);
-  m.fall_time_s(i.fall_time_s);
-  m.gait_time_s(i.gait_time_s);
-  m.max_tilt_deg(i.max_tilt_deg);
-  m.min_torso_height_m(i.min_torso_height_m);
-  m.fitness(r.fitness);
-  m.sim_time_s(r.sim_time_s);
-  m.physics_steps(r.physics_steps);
-  m.foot_slip_mps(i.foot_slip_mps);
-  m.flight_share(i.flight_share);
+  std::vector<msg::Indicator> values;
+  values.reserve(sim::kIndicators.size());
+  for (const auto& spec : sim::kIndicators) {
+    msg::Indicator i;
+    i.name(std::string(spec.name));
+    i.value(spec.get(r));
+    values.push_back(std::move(i));
+  }
+  m.indicators(std::move(values));
 }
 
 sim::TrialResult ResultFromMsg(const msg::EvaluationResult& m) {
   sim::TrialResult r;
-  auto& i = r.indicators;
-  i.distance_m = m.distance_m();
-  i.speed_mps = m.speed_mps();
-  i.lateral_deviation_m = m.lateral_deviation_m();
-  i.accumulated_deviation_m = m.accumulated_deviation_m();
-  i.fell = m.fell();
-  i.fall_time_s = m.fall_time_s();
-  i.gait_time_s = m.gait_time_s();
-  i.max_tilt_deg = m.max_tilt_deg();
-  i.min_torso_height_m = m.min_torso_height_m();
-  r.fitness = m.fitness();
-  r.sim_time_s = m.sim_time_s();
-  r.physics_steps = m.physics_steps();
-  i.foot_slip_mps = m.foot_slip_mps();
-  i.flight_share = m.flight_share();
+  std::vector<bool> seen(sim::kIndicators.size(), false);
+  for (const auto& i : m.indicators()) {
+    const sim::IndicatorSpec* spec = sim::FindIndicator(i.name());
+    if (!spec) continue;  // an indicator of a newer worker: ignored
+    spec->set(r, i.value());
+    seen[static_cast<std::size_t>(spec - sim::kIndicators.data())] = true;
+  }
+  for (std::size_t k = 0; k < seen.size(); ++k)
+    if (!seen[k])
+      throw Error(ErrorCode::kUnsupportedVersion,
+                  "evaluation result " + m.request_id() + ": indicator " + std::string(sim::kIndicators[k].name) +
+                      " is missing (a worker of another version?)");
   return r;
+}
+
+msg::ErrorCode ToMsg(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::kInvalidArgument:
+      return msg::ERROR_INVALID_ARGUMENT;
+    case ErrorCode::kNotFound:
+      return msg::ERROR_NOT_FOUND;
+    case ErrorCode::kFailedPrecondition:
+      return msg::ERROR_FAILED_PRECONDITION;
+    case ErrorCode::kResourceExhausted:
+      return msg::ERROR_RESOURCE_EXHAUSTED;
+    case ErrorCode::kUnavailable:
+      return msg::ERROR_UNAVAILABLE;
+    case ErrorCode::kDeadlineExceeded:
+      return msg::ERROR_DEADLINE_EXCEEDED;
+    case ErrorCode::kUnsupportedVersion:
+      return msg::ERROR_UNSUPPORTED_VERSION;
+    case ErrorCode::kInternal:
+      return msg::ERROR_INTERNAL;
+  }
+  return msg::ERROR_INTERNAL;
+}
+
+ErrorCode FromMsg(msg::ErrorCode code) {
+  switch (code) {
+    case msg::ERROR_INVALID_ARGUMENT:
+      return ErrorCode::kInvalidArgument;
+    case msg::ERROR_NOT_FOUND:
+      return ErrorCode::kNotFound;
+    case msg::ERROR_FAILED_PRECONDITION:
+      return ErrorCode::kFailedPrecondition;
+    case msg::ERROR_RESOURCE_EXHAUSTED:
+      return ErrorCode::kResourceExhausted;
+    case msg::ERROR_UNAVAILABLE:
+      return ErrorCode::kUnavailable;
+    case msg::ERROR_DEADLINE_EXCEEDED:
+      return ErrorCode::kDeadlineExceeded;
+    case msg::ERROR_UNSUPPORTED_VERSION:
+      return ErrorCode::kUnsupportedVersion;
+    case msg::ERROR_NONE:
+    case msg::ERROR_INTERNAL:
+      break;
+  }
+  return ErrorCode::kInternal;
+}
+
+Error ErrorFromResult(const msg::EvaluationResult& m) {
+  return Error(FromMsg(m.error_code()), "worker " + m.worker_id() + ": " + m.error());
 }
 
 }  // namespace evogait::dds

@@ -18,10 +18,32 @@ enum class ErrorCode {
   kNotFound,            // a file, experiment or other named thing does not exist
   kFailedPrecondition,  // the request is valid but the system is not in a state to run it
   kResourceExhausted,   // a limit that protects the machine was exceeded
+  kUnavailable,         // a component the request needs is not there (no live worker)
+  kDeadlineExceeded,    // no answer within the time allowed
+  kUnsupportedVersion,  // a peer speaks another protocol version
   kInternal,            // an external component (SQLite, Bullet, the OS) failed
 };
 
+// Every code, in declaration order (for tables and tests).
+inline constexpr ErrorCode kErrorCodes[] = {
+    ErrorCode::kInvalidArgument,    ErrorCode::kNotFound,    ErrorCode::kFailedPrecondition,
+    ErrorCode::kResourceExhausted,  ErrorCode::kUnavailable, ErrorCode::kDeadlineExceeded,
+    ErrorCode::kUnsupportedVersion,
+    ErrorCode::kInternal};
+
 std::string_view ToString(ErrorCode code);
+// The one table from an error code to what each boundary reports:
+//   code                  HTTP  exit
+//   invalid_argument      400   2    bad input: the message names the field
+//   not_found             404   2    a named file, experiment or evaluation does not exist
+//   failed_precondition   409   3
+//   resource_exhausted    429   4
+//   unavailable           503   5
+//   deadline_exceeded     504   7
+//   unsupported_version   502   6
+//   internal              500   1
+int HttpStatus(ErrorCode code);
+int ExitCode(ErrorCode code);
 
 class Error : public std::runtime_error {
  public:
@@ -31,6 +53,10 @@ class Error : public std::runtime_error {
  private:
   ErrorCode code_;
 };
+
+// A number as a person writes it: the shortest text that reads back as the same double
+// (600, 0.01, 1e-07), not std::to_string's fixed six decimals.
+std::string FormatNumber(double v);
 
 [[noreturn]] inline void ThrowInvalid(const std::string& message) {
   throw Error(ErrorCode::kInvalidArgument, message);

@@ -1,6 +1,6 @@
 // Where trials run. The experiment runner hands a batch of jobs to an Evaluator and gets each
-// outcome back as soon as it is ready; the in-process LocalEvaluator runs them on a thread pool,
-// the distributed one sends them to simulator workers.
+// outcome back as soon as it is ready; the in-process LocalEvaluator (libs/local_evaluator)
+// runs them on a thread pool, the evolution service's one sends them to simulator workers.
 #pragma once
 
 #include <cstddef>
@@ -11,9 +11,8 @@
 
 #include "evogait/gait/genome.h"
 #include "evogait/sim/options.h"
-#include "evogait/sim/robust.h"
-#include "evogait/sim/sim_model.h"
-#include "evogait/sim/trial.h"
+#include "evogait/sim/conditions.h"
+#include "evogait/sim/trial_result.h"
 
 namespace evogait::experiment {
 
@@ -40,19 +39,6 @@ class Evaluator {
   // exception is rethrown after the jobs in flight finish.
   virtual void Evaluate(const std::vector<EvaluationJob>& jobs,
                         const std::function<void(std::size_t, const EvaluationOutcome&)>& on_done) = 0;
-};
-
-// Trials on `threads` threads of this process, sharing one model.
-class LocalEvaluator : public Evaluator {
- public:
-  LocalEvaluator(std::shared_ptr<const sim::SimModel> model, int threads, std::string worker_name);
-  void Evaluate(const std::vector<EvaluationJob>& jobs,
-                const std::function<void(std::size_t, const EvaluationOutcome&)>& on_done) override;
-
- private:
-  std::shared_ptr<const sim::SimModel> model_;
-  int threads_;
-  std::string worker_;
 };
 
 }  // namespace evogait::experiment

@@ -23,7 +23,7 @@
 #include "evogait/evolve/optimizer.h"
 #include "evogait/gait/genome.h"
 #include "evogait/sim/options.h"
-#include "evogait/sim/robust.h"
+#include "evogait/sim/conditions.h"
 
 namespace evogait::experiment {
 

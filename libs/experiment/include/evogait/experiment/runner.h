@@ -43,15 +43,16 @@ struct RunHooks {
   std::function<bool()> should_stop;                  // polled after every evaluation
 };
 
-// Runs or resumes experiment `id`. Sets its status to running, and to completed at the end;
-// on a stop request returns kStopped leaving the status to the caller. Throws Error for a
+// Runs or resumes experiment `id` (queued, running or failed). Sets its status to running, and
+// to completed at the end, each by a guarded transition; on a stop request, or when the
+// experiment was cancelled or finished by someone else, returns kStopped leaving the status to
+// whoever changed it. Throws Error for a
 // missing experiment, an invalid stored configuration, or stored rows that contradict the
 // replay (the experiment is then marked failed).
 RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evaluator, const RunHooks& hooks = {});
 
-// Converts between store rows and the simulator's result types.
+// The store row of one outcome.
 store::EvaluationRow MakeRow(std::int64_t experiment_id, const EvaluationJob& job, const EvaluationOutcome& out);
-sim::TrialResult ResultFromRow(const store::EvaluationRow& row);
 
 // JSON summary of an experiment: id, name, status, evaluations and the best genome with its
 // indicators and fitness.

@@ -11,60 +11,12 @@
 #include <vector>
 
 #include "evogait/gait/genome.h"
+#include "evogait/sim/conditions.h"
 #include "evogait/sim/options.h"
 #include "evogait/sim/sim_model.h"
 #include "evogait/sim/trial.h"
 
 namespace evogait::sim {
-
-// The distribution conditions are drawn from. Each condition draws every item independently.
-struct ConditionRanges {
-  std::vector<double> time_steps_s = {0.002, 0.001};  // one of these, uniformly
-  std::vector<int> solver_iterations = {10, 20};      // one of these, uniformly
-  double foot_friction_min = 0.6, foot_friction_max = 1.0;  // uniform
-  double mass_spread = 0.10;        // each body's mass and inertia x U(1 - s, 1 + s)
-  double servo_gain_spread = 0.30;  // the servo gain x U(1 - s, 1 + s)
-  double push_max_n_s = 1.0;        // horizontal torso impulse U(0, max), any direction, at a uniform gait time in [2 s, duration - 1 s]
-  double slope_max_deg = 2.0;       // ground slope U(-max, max) along the walking direction
-};
-
-struct Condition {
-  double time_step_s = 0.002;
-  int solver_iterations = 10;
-  double foot_friction = 0.8;
-  double servo_gain_scale = 1.0;
-  std::vector<double> body_mass_scale;
-  double push_impulse_n_s = 0.0, push_direction_rad = 0.0, push_time_s = 0.0;
-  double slope_deg = 0.0;
-};
-
-// Independent random streams: conditions used while evolving and conditions used to validate
-// never come from the same seeds (a validation never reuses a condition the search saw).
-enum class ConditionStream : std::uint64_t { kEvolution = 0x45564f4c5645ULL, kValidation = 0x56414c4944ULL };
-std::uint64_t ConditionSeed(std::uint64_t seed, ConditionStream stream, int index);
-
-// n conditions for a model with `bodies` simulated bodies and gait time duration_s.
-std::vector<Condition> SampleConditions(const ConditionRanges& ranges, int n, std::uint64_t seed,
-                                        ConditionStream stream, int bodies, double duration_s);
-void Validate(const ConditionRanges& r, std::string_view path);
-
-// The trial options of one condition: `base` with the condition's physics, servo and
-// perturbations (and no robust section).
-TrialOptions Apply(const TrialOptions& base, const Condition& c);
-nlohmann::json ToJson(const Condition& c);
-
-// How the fitness of the conditions becomes one number.
-enum class Aggregate { kWorst, kMeanMinusKStd };
-double AggregateFitness(const std::vector<double>& fitness, Aggregate how, double k);
-
-struct RobustOptions {
-  int conditions = 0;  // 0: one nominal trial (no robust evaluation)
-  Aggregate aggregate = Aggregate::kWorst;
-  double k = 1.0;      // for kMeanMinusKStd
-  ConditionRanges ranges;
-};
-RobustOptions RobustOptionsFromJson(const nlohmann::json& j, std::string_view path);
-nlohmann::json ToJson(const RobustOptions& r);
 
 struct GenomeEvaluation {
   // fitness: the aggregate; indicators: those of the worst condition (lowest fitness).
@@ -85,7 +37,5 @@ GenomeEvaluation EvaluateGenome(const SimModel& model, const gait::Genome& genom
 nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome, const TrialOptions& options,
                               const ConditionRanges& ranges, int n, std::uint64_t seed);
 
-// The q-quantile (0..1) of values by linear interpolation; 0 for an empty set.
-double Quantile(std::vector<double> values, double q);
 
 }  // namespace evogait::sim

@@ -2,15 +2,17 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <string_view>
 
-#include "evogait/sim/trial.h"
+#include "evogait/sim/trial_result.h"
 
 namespace evogait::sim {
 
-// {"distance_m", "speed_mps", "lateral_deviation_m", "accumulated_deviation_m", "fell",
-//  "fall_time_s", "gait_time_s", "sim_time_s", "max_tilt_deg", "min_torso_height_m",
-//  "physics_steps", "fitness"}
+// One key per row of kIndicators (indicator_table.h): flags as booleans, counts as integers.
 nlohmann::json ToJson(const TrialResult& r);
+// The inverse of ToJson: every indicator must be present with the right type; unknown keys are
+// rejected. Throws Error(kInvalidArgument) naming the field under `path`.
+TrialResult TrialResultFromJson(const nlohmann::json& j, std::string_view path);
 // {"rate_hz", "gait_start_s", "joint_names": [...], "frames": [{"t_s", "position_m": [x,y,z],
 //  "orientation_wxyz": [...], "joint_angles_rad": [...]}]}
 nlohmann::json ToJson(const Trajectory& t);

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <array>
+#include <initializer_list>
+#include <map>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -15,9 +17,22 @@
 #include <string_view>
 #include <vector>
 
+#include "evogait/sim/trial_result.h"
+
 namespace evogait::store {
 
 inline constexpr std::size_t kGenes = 10;
+
+// The life of an experiment: queued -> running -> completed | cancelled | failed. A failed or
+// interrupted experiment may be resumed (failed -> running).
+enum class ExperimentStatus { kQueued, kRunning, kCompleted, kCancelled, kFailed };
+inline constexpr ExperimentStatus kExperimentStatuses[] = {
+    ExperimentStatus::kQueued, ExperimentStatus::kRunning, ExperimentStatus::kCompleted,
+    ExperimentStatus::kCancelled, ExperimentStatus::kFailed};
+// "queued", "running", "completed", "cancelled", "failed": the text in the database and the API.
+std::string_view ToString(ExperimentStatus s);
+std::optional<ExperimentStatus> ExperimentStatusFromString(std::string_view s);
+bool IsFinal(ExperimentStatus s);  // completed, cancelled or failed
 
 struct ExperimentRow {
   std::int64_t id = 0;
@@ -25,10 +40,11 @@ struct ExperimentRow {
   std::string algorithm;
   std::string config_json;
   std::int64_t seed = 0;
-  std::string status;  // queued, running, completed, cancelled, failed
+  ExperimentStatus status = ExperimentStatus::kQueued;
   std::string error;
   std::int64_t evaluations_total = 0;
   std::int64_t evaluations_done = 0;  // derived: count of stored evaluations
+  std::int64_t generations_done = 0;  // derived: count of logged generations
   std::optional<double> best_fitness;  // derived
   std::string created_at, started_at, finished_at;
 };
@@ -39,11 +55,8 @@ struct EvaluationRow {
   int generation = 0;
   int individual = 0;
   std::array<double, kGenes> genes{};  // Table I order (see gait/genome.h)
-  double distance_m = 0, speed_mps = 0, lateral_deviation_m = 0, accumulated_deviation_m = 0;
-  bool fell = false;
-  double fall_time_s = -1, gait_time_s = 0, max_tilt_deg = 0, min_torso_height_m = 0;
-  double fitness = 0, sim_time_s = 0, wall_time_s = 0;
-  double foot_slip_mps = 0, flight_share = 0;
+  sim::TrialResult result;             // one column per row of sim::kIndicators
+  double wall_time_s = 0;
   std::string conditions_json;  // empty for one nominal trial
   std::string worker;
   std::string created_at;
@@ -61,7 +74,7 @@ struct EvaluationQuery {
   std::optional<int> generation;
   std::optional<bool> fell;
   std::optional<double> min_fitness;
-  std::string order_by = "id";  // id, fitness, speed_mps, distance_m, lateral_deviation_m, generation
+  std::string order_by = "id";  // one of SortColumns()
   bool descending = false;
   int limit = 100;
   int offset = 0;
@@ -69,6 +82,9 @@ struct EvaluationQuery {
 
 // The column names of the gene columns, in Table I order.
 const std::array<std::string_view, kGenes>& GeneColumns();
+// The columns evaluations can be sorted by: id, generation, individual, wall_time_s and every
+// indicator.
+const std::vector<std::string_view>& SortColumns();
 
 class Store {
  public:
@@ -88,12 +104,23 @@ class Store {
                                 const std::string& config_json, std::int64_t seed,
                                 std::int64_t evaluations_total);
   std::optional<ExperimentRow> GetExperiment(std::int64_t id) const;
-  // Newest first. Empty status = all.
-  std::vector<ExperimentRow> ListExperiments(const std::string& status, int limit, int offset) const;
-  std::int64_t CountExperiments(const std::string& status) const;
+  // Newest first. No status = all.
+  std::vector<ExperimentRow> ListExperiments(std::optional<ExperimentStatus> status, int limit,
+                                             int offset) const;
+  std::int64_t CountExperiments(std::optional<ExperimentStatus> status) const;
+  // Experiments per status (statuses with none are absent), in one query.
+  std::map<ExperimentStatus, std::int64_t> CountExperimentsByStatus() const;
+  // Every evaluation of every experiment.
+  std::int64_t CountAllEvaluations() const;
   // Ids of experiments in any of the given states, oldest first.
-  std::vector<std::int64_t> ExperimentsWithStatus(const std::vector<std::string>& statuses) const;
-  void SetStatus(std::int64_t id, const std::string& status, const std::string& error = "");
+  std::vector<std::int64_t> ExperimentsWithStatus(const std::vector<ExperimentStatus>& statuses) const;
+  // A guarded transition: sets `to` (and `error`, and the start or finish time) only if the
+  // experiment is in one of `from`, in one SQL statement, so that two processes racing (a cancel
+  // landing while a run completes) can never overwrite each other: the first wins. Returns
+  // whether the status changed; throws Error(kNotFound) if the experiment does not exist.
+  bool Transition(std::int64_t id, std::initializer_list<ExperimentStatus> from, ExperimentStatus to,
+                  const std::string& error = "");
+
 
   // Inserts one evaluation in its own transaction. Returns false (and changes nothing) if that
   // (experiment, generation, individual) is already stored: late duplicates are ignored.

@@ -1,15 +1,16 @@
 // The shell every long-running service main shares: build the App, stop it on SIGINT/SIGTERM,
-// run it, and map errors to a one-line message and an exit code (2 for invalid input, 1 for
-// anything else). No exception leaves main.
+// run it, and map errors to a one-line log message and the exit code of error.h's table (2 for
+// invalid input). No exception leaves main.
 #pragma once
 
 #include <atomic>
 #include <csignal>
 #include <exception>
 #include <functional>
-#include <iostream>
 #include <memory>
 #include <string>
+
+#include <spdlog/spdlog.h>
 
 #include "evogait/common/error.h"
 
@@ -40,10 +41,10 @@ int RunApp(const std::string& name, const std::function<std::unique_ptr<App>()>&
     running = nullptr;
     return 0;
   } catch (const Error& e) {
-    std::cerr << name << ": " << e.what() << "\n";
-    return e.code() == ErrorCode::kInvalidArgument ? 2 : 1;
+    spdlog::error("{}", e.what());
+    return ExitCode(e.code());
   } catch (const std::exception& e) {
-    std::cerr << name << ": unexpected error: " << e.what() << "\n";
+    spdlog::error("{}: unexpected error: {}", name, e.what());
     return 1;
   }
 }

@@ -34,7 +34,7 @@ inline constexpr const char* kExperimentProgress = "evogait/experiment_progress"
 // Endpoint QoS classes, each an XML profile "evogait.<class>.writer|reader".
 enum class QosClass { kReliable, kState, kCommand };
 
-inline constexpr unsigned kProtocolVersion = 1;
+inline constexpr unsigned kProtocolVersion = 2;  // 2: indicators as name/value pairs, error codes, enums
 
 class Participant {
  public:

@@ -3,6 +3,7 @@
 //                        [--record FILE.json]
 //   evogait-sim evaluate --db FILE.sqlite --evaluation ID [--record FILE.json]   (exact replay)
 //   evogait-sim bench [--trials N] [--genome FILE.json]
+// Exit codes (error.h): 0 done, 2 bad input (missing file, malformed JSON, bad value), 1 internal.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "evogait/common/error.h"
+#include "evogait/service/cli.h"
 #include "evogait/common/json_fields.h"
 #include "evogait/experiment/experiment_config.h"
 #include "evogait/store/store.h"
@@ -90,11 +92,7 @@ int main(int argc, char** argv) {
   bench->add_option("--trials", trials, "number of trials")->check(CLI::Range(1, 10000));
   bench->add_option("--genome", bench_genome, "genome JSON file")->capture_default_str();
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (auto code = evogait::service::ParseCommandLine(app, argc, argv)) return *code;
 
   try {
     const auto model = evogait::sim::SimModel::LoadFile(model_path);
@@ -175,7 +173,7 @@ int main(int argc, char** argv) {
     }
   } catch (const Error& e) {
     std::cerr << "evogait-sim: " << e.what() << "\n";
-    return e.code() == ErrorCode::kInvalidArgument ? 2 : 1;
+    return evogait::ExitCode(e.code());
   } catch (const std::exception& e) {
     std::cerr << "evogait-sim: unexpected error: " << e.what() << "\n";
     return 1;

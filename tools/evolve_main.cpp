@@ -2,7 +2,8 @@
 // evaluation stored in SQLite as it completes.
 //   evogait-evolve --config FILE.json --db FILE.sqlite [--threads N]
 //   evogait-evolve --db FILE.sqlite --resume ID [--threads N]
-// Progress goes to stderr; the last line of stdout is a JSON summary.
+// Progress goes to stderr; the last line of stdout is a JSON summary. Exit codes (error.h): 0
+// completed, 2 bad input, 3 the experiment cannot be resumed, 130 interrupted, 1 internal.
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
@@ -17,6 +18,8 @@
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
 #include "evogait/experiment/runner.h"
+#include "evogait/local_evaluator/local_evaluator.h"
+#include "evogait/service/cli.h"
 
 namespace {
 
@@ -54,11 +57,10 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "trials run at once")->check(CLI::Range(1, 256))->capture_default_str();
   app.add_option("--model", model_path, "robot URDF")->capture_default_str();
   app.add_flag("--quiet", quiet, "no progress on stderr");
-  try {
-    app.parse(argc, argv);
-    if (!*config_opt && !*resume_opt) throw CLI::RequiredError("--config or --resume");
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+  if (auto code = evogait::service::ParseCommandLine(app, argc, argv)) return *code;
+  if (!*config_opt && !*resume_opt) {
+    std::cerr << "evogait-evolve: give --config FILE or --resume ID\n" << app.help();
+    return evogait::ExitCode(evogait::ErrorCode::kInvalidArgument);
   }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
@@ -75,9 +77,11 @@ int main(int argc, char** argv) {
     } else {
       const auto row = store->GetExperiment(id);
       if (!row) throw evogait::Error(evogait::ErrorCode::kNotFound, "--resume: experiment " + std::to_string(id) + " does not exist in " + db_path);
-      if (row->status == "completed" || row->status == "cancelled")
-        throw evogait::Error(evogait::ErrorCode::kFailedPrecondition,
-                             "--resume: experiment " + std::to_string(id) + " is already " + row->status);
+      if (row->status == evogait::store::ExperimentStatus::kCompleted ||
+          row->status == evogait::store::ExperimentStatus::kCancelled)
+        throw evogait::Error(evogait::ErrorCode::kFailedPrecondition, "--resume: experiment " + std::to_string(id) +
+                                                                          " is already " +
+                                                                          std::string(evogait::store::ToString(row->status)));
     }
     const auto model = evogait::sim::SimModel::LoadFile(model_path);
     char host[256] = "local";
@@ -108,7 +112,7 @@ int main(int argc, char** argv) {
     return outcome == evogait::experiment::RunOutcome::kCompleted ? 0 : 130;
   } catch (const evogait::Error& e) {
     std::cerr << "evogait-evolve: " << e.what() << "\n";
-    return e.code() == evogait::ErrorCode::kInvalidArgument ? 2 : 1;
+    return evogait::ExitCode(e.code());
   } catch (const std::exception& e) {
     std::cerr << "evogait-evolve: unexpected error: " << e.what() << "\n";
     return 1;
