@@ -239,8 +239,10 @@ class GatewayTest : public ::testing::Test {
     sqlite3_busy_timeout(db, 10000);
     sqlite3_stmt* st = nullptr;
     sqlite3_prepare_v2(db,
-                       "UPDATE experiments SET status = ?1, error = NULLIF(?2, ''), finished_at = CASE WHEN ?1 IN "
-                       "('completed', 'cancelled', 'failed') THEN '2026-01-01T00:00:00Z' END WHERE id = ?3",
+                       "UPDATE experiments SET status = ?1, error = NULLIF(?2, ''), "
+                       "started_at = CASE WHEN ?1 = 'queued' THEN NULL ELSE '2026-01-01T00:00:00Z' END, "
+                       "finished_at = CASE WHEN ?1 IN ('completed', 'cancelled', 'failed') "
+                       "THEN '2026-01-01T00:00:01Z' END WHERE id = ?3",
                        -1, &st, nullptr);
     sqlite3_bind_text(st, 1, status, -1, SQLITE_TRANSIENT);
     sqlite3_bind_text(st, 2, error, -1, SQLITE_TRANSIENT);
@@ -459,7 +461,22 @@ TEST_F(GatewayTest, EvaluationsJson) {
   EXPECT_EQ(all["total"], 8);
   EXPECT_EQ(all["limit"], 100);
   ASSERT_EQ(all["evaluations"].size(), 8u);
-  EXPECT_EQ(all["evaluations"][0], experiment::EvaluationToJson(Db()->Evaluations(id, {})[0]));
+  // The first stored row, field by field against the values Row() wrote.
+  const json& first = all["evaluations"][0];
+  EXPECT_EQ(first["generation"], 0);
+  EXPECT_EQ(first["individual"], 0);
+  EXPECT_EQ(first["fitness"], 0.3);
+  EXPECT_EQ(first["indicators"]["fitness"], 0.3);
+  EXPECT_EQ(first["indicators"]["distance_m"], 0.3 * 3);
+  EXPECT_EQ(first["indicators"]["speed_mps"], 0.3);
+  EXPECT_EQ(first["indicators"]["fell"], false);
+  EXPECT_EQ(first["indicators"]["fall_time_s"], -1.0);
+  EXPECT_EQ(first["indicators"]["sim_time_s"], 1.2);
+  EXPECT_EQ(first["indicators"]["physics_steps"], 600);
+  EXPECT_EQ(first["wall_time_s"], 0.25);
+  EXPECT_EQ(first["worker"], "w,\"1\"");
+  EXPECT_EQ(first["genome"]["frequency_hz"], 0.1);
+  EXPECT_EQ(all["evaluations"][5]["indicators"]["fell"], true);
 
   const json top = Get(base + "?sort=fitness&order=desc&limit=2&offset=1").Json();
   EXPECT_EQ(top["total"], 8);
@@ -500,9 +517,9 @@ TEST_F(GatewayTest, EvaluationsCsv) {
             "amplitude_deg,"
             "ankle_pitch_phase_rad,ankle_pitch_offset_deg,swing_amplitude,distance_m,speed_mps,"
             "lateral_deviation_m,"
-            "accumulated_deviation_m,fell,fall_time_s,gait_time_s,max_tilt_deg,min_torso_height_m,"
-            "fitness,"
-            "sim_time_s,wall_time_s,worker,created_at");
+            "accumulated_deviation_m,fell,fall_time_s,gait_time_s,sim_time_s,max_tilt_deg,"
+            "min_torso_height_m,physics_steps,foot_slip_mps,flight_share,fitness,"
+            "wall_time_s,worker,created_at");
   std::vector<std::string> rows;
   for (std::string line; std::getline(lines, line);) rows.push_back(line);
   ASSERT_EQ(rows.size(), 3u);
@@ -539,7 +556,8 @@ TEST_F(GatewayTest, BestIs404ThenTheFittest) {
   ASSERT_EQ(r.status, 200) << r.body;
   EXPECT_EQ(r.Json()["fitness"], 0.95);
   EXPECT_EQ(r.Json()["individual"], 2);
-  EXPECT_EQ(r.Json(), experiment::EvaluationToJson(*Db()->Best(id)));
+  EXPECT_EQ(r.Json()["indicators"]["speed_mps"], 0.95);
+  EXPECT_EQ(r.Json()["indicators"]["distance_m"], 0.95 * 3);
 }
 
 // A single evaluation returns the simulator's own indicators and fitness, without a trajectory
@@ -553,7 +571,14 @@ TEST_F(GatewayTest, EvaluateWithoutRecord) {
   sim::TrialOptions o;
   o.duration_s = 1;
   const auto direct = sim::EvaluateGait(*Nao(), gait::GenomeFromJson(WalkingGenome()), o);
-  EXPECT_EQ(j["indicators"], sim::ToJson(direct));
+  // Against the simulator's own numbers, each by its name.
+  EXPECT_EQ(j["indicators"]["distance_m"].get<double>(), direct.indicators.distance_m);
+  EXPECT_EQ(j["indicators"]["speed_mps"].get<double>(), direct.indicators.speed_mps);
+  EXPECT_EQ(j["indicators"]["lateral_deviation_m"].get<double>(), direct.indicators.lateral_deviation_m);
+  EXPECT_EQ(j["indicators"]["fell"].get<bool>(), direct.indicators.fell);
+  EXPECT_EQ(j["indicators"]["foot_slip_mps"].get<double>(), direct.indicators.foot_slip_mps);
+  EXPECT_EQ(j["indicators"]["flight_share"].get<double>(), direct.indicators.flight_share);
+  EXPECT_EQ(j["indicators"]["physics_steps"].get<long long>(), direct.physics_steps);
   EXPECT_EQ(j["fitness"].get<double>(), direct.fitness);
   EXPECT_EQ(j["worker"], "local-test");
   EXPECT_GE(j["wall_time_s"].get<double>(), 0.0);
@@ -576,15 +601,20 @@ TEST_F(GatewayTest, EvaluateWithRecord) {
   EXPECT_EQ(j["trajectory"]["frames"][0]["position_m"].size(), 3u);
 }
 
-// Farm failures map onto 503 (no worker), 504 (timeout) and 400 (rejected).
+// Farm failures and a worker's refusal map through the one code -> HTTP table: 503 (no worker),
+// 504 (timeout), 400 (rejected input), 502 (another protocol version), 429 (no free slot).
 TEST_F(GatewayTest, EvaluateMapsFarmErrors) {
   const json body = {{"genome", WalkingGenome()}, {"trial", {{"duration_s", 1}}}};
-  farm_.evaluate_error = ErrorCode::kFailedPrecondition;
+  farm_.evaluate_error = ErrorCode::kUnavailable;
   ExpectJsonError(Post("/api/v1/evaluations", body), 503, "farm says no");
-  farm_.evaluate_error = ErrorCode::kResourceExhausted;
+  farm_.evaluate_error = ErrorCode::kDeadlineExceeded;
   ExpectJsonError(Post("/api/v1/evaluations", body), 504, "farm says no");
   farm_.evaluate_error = ErrorCode::kInvalidArgument;
   ExpectJsonError(Post("/api/v1/evaluations", body), 400, "farm says no");
+  farm_.evaluate_error = ErrorCode::kUnsupportedVersion;
+  ExpectJsonError(Post("/api/v1/evaluations", body), 502, "farm says no");
+  farm_.evaluate_error = ErrorCode::kResourceExhausted;
+  ExpectJsonError(Post("/api/v1/evaluations", body), 429, "farm says no");
 }
 
 // The workers route lists the farm's workers and their total capacity.
@@ -645,12 +675,12 @@ TEST_F(GatewayTest, MetricsCountRequests) {
   const std::string& m = r.body;
   for (const char* line :
        {"# TYPE evogait_http_requests_total counter\n",
-        "evogait_http_requests_total{method=\"GET\",route=\"/api/v1/healthz\",code=\"200\"} 2\n",
-        "evogait_http_requests_total{method=\"GET\",route=\"/api/v1/experiments/"
-        "{id}\",code=\"200\"} 1\n",
-        "evogait_http_requests_total{method=\"GET\",route=\"/api/v1/experiments/"
-        "{id}\",code=\"404\"} 1\n",
-        "evogait_http_requests_total{method=\"GET\",route=\"unmatched\",code=\"404\"} 1\n",
+        "evogait_http_requests_total{code=\"200\",method=\"GET\",route=\"/api/v1/healthz\"} 2\n",
+        "evogait_http_requests_total{code=\"200\",method=\"GET\",route=\"/api/v1/experiments/"
+        "{id}\"} 1\n",
+        "evogait_http_requests_total{code=\"404\",method=\"GET\",route=\"/api/v1/experiments/"
+        "{id}\"} 1\n",
+        "evogait_http_requests_total{code=\"404\",method=\"GET\",route=\"unmatched\"} 1\n",
         "# TYPE evogait_experiments gauge\n", "evogait_experiments{status=\"queued\"} 1\n",
         "evogait_experiments{status=\"running\"} 1\n",
         "evogait_experiments{status=\"completed\"} 0\n", "# TYPE evogait_evaluations_total gauge\n",

@@ -56,7 +56,8 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
   if (!store.Transition(id, {store::ExperimentStatus::kQueued, store::ExperimentStatus::kRunning,
                              store::ExperimentStatus::kFailed},
                         store::ExperimentStatus::kRunning))
-    return RunOutcome::kStopped;
+    return store.GetExperiment(id)->status == store::ExperimentStatus::kCompleted ? RunOutcome::kCompleted
+                                                                                  : RunOutcome::kStopped;
   auto optimizer = MakeOptimizer(config);
   const evolve::SearchSpace space = MakeSearchSpace(config);
   std::map<GeneKey, store::EvaluationRow> known;  // every genome evaluated so far

@@ -43,6 +43,7 @@ struct LocalFarm::State {
   Clock::time_point started = Clock::now();
   std::mutex mutex;
   long long completed = 0;
+  int busy = 0;  // counted here, so that a caller sees it back at 0 when its trial returns
   std::unique_ptr<ThreadPool> pool;
 };
 
@@ -63,7 +64,7 @@ std::vector<WorkerInfo> LocalFarm::Workers() {
   w.worker_id = state_->worker_id;
   w.host = state_->host;
   w.capacity = state_->pool->threads();
-  w.busy = state_->pool->busy();
+  w.busy = state_->busy;
   w.completed = state_->completed;
   const double age = std::chrono::duration<double>(Clock::now() - state_->started).count();
   w.evaluations_per_s = age > 0 ? static_cast<double>(state_->completed) / age : 0.0;
@@ -84,6 +85,10 @@ FarmEvaluation LocalFarm::Evaluate(const gait::Genome& genome, const sim::TrialO
       if (call->abandoned) return;
       call->started = true;
     }
+    {
+      std::lock_guard<std::mutex> lock(state->mutex);
+      ++state->busy;
+    }
     call->cv.notify_all();
     FarmEvaluation out;
     std::exception_ptr error;
@@ -98,10 +103,13 @@ FarmEvaluation LocalFarm::Evaluate(const gait::Genome& genome, const sim::TrialO
         out.result = sim::EvaluateGait(*state->model, genome, options);
       }
       out.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
-      std::lock_guard<std::mutex> lock(state->mutex);
-      ++state->completed;
     } catch (...) {
       error = std::current_exception();
+    }
+    {
+      std::lock_guard<std::mutex> lock(state->mutex);
+      --state->busy;
+      if (!error) ++state->completed;
     }
     {
       std::lock_guard<std::mutex> lock(call->mutex);
