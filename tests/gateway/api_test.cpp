@@ -17,6 +17,7 @@
 #include <functional>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
@@ -952,6 +953,84 @@ TEST_F(GatewayTest, StopEndsServing) {
   httplib::Client c("127.0.0.1", port);
   c.set_connection_timeout(2);
   EXPECT_FALSE(c.Get("/api/v1/healthz"));
+}
+
+// A number that overflows a double is bad input: a 400 with a JSON error, nothing stored.
+TEST_F(GatewayTest, NumberOverflowingADoubleIs400) {
+  const std::string before = Snapshot(db_path_);
+  for (const std::string& body : {std::string(R"({"name": "x", "population_size": 1e400})"),
+                                 std::string(R"({"name": "x", "trial": {"duration_s": -1e400}})"),
+                                 std::string(R"({"genome": {"frequency_hz": 1e999}})")}) {
+    const std::string path = body.find("genome") != std::string::npos ? "/api/v1/evaluations" : "/api/v1/experiments";
+    ExpectJsonError(Call("POST", path, body, "application/json"), 400, "out of range");
+  }
+  EXPECT_EQ(Snapshot(db_path_), before);
+}
+
+// Error messages print numbers as a person writes them.
+TEST_F(GatewayTest, ErrorMessagesPrintNumbersAsWritten) {
+  json long_trial = SmallExperiment();
+  long_trial["trial"]["duration_s"] = 601;
+  auto r = Post("/api/v1/experiments", long_trial);
+  ExpectJsonError(r, 400, "trial.duration_s: 601 is outside [0.01, 600]");
+  json fast_servo = SmallExperiment();
+  fast_servo["trial"]["servo"] = {{"position_gain_per_s", 0.05}};
+  r = Post("/api/v1/experiments", fast_servo);
+  ExpectJsonError(r, 400, "0.05 is outside [0.1, 10000]");
+  EXPECT_EQ(r.body.find("000000"), std::string::npos) << r.body;
+}
+
+// Clients that open connections, send half a request and wait do not hold up anyone else:
+// with 64 of them open, a health check from another client is answered within a second (its
+// client gives up after one second), and the server still serves afterwards.
+TEST_F(GatewayTest, IdleConnectionsDoNotDelayOthers) {
+  std::vector<int> idle;
+  for (int i = 0; i < 64; ++i) {
+    const int fd = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<std::uint16_t>(gateway_->port()));
+    inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
+    ASSERT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
+    const std::string half = "GET /api/v1/healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n";
+    ASSERT_EQ(send(fd, half.data(), half.size(), 0), static_cast<ssize_t>(half.size()));
+    idle.push_back(fd);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // every one is being read now
+  httplib::Client impatient("127.0.0.1", gateway_->port());
+  impatient.set_connection_timeout(1, 0);
+  impatient.set_read_timeout(1, 0);
+  impatient.set_write_timeout(1, 0);
+  for (int i = 0; i < 3; ++i) {
+    const auto res = impatient.Get("/api/v1/healthz");
+    ASSERT_TRUE(res) << "no answer within 1 s with 64 idle connections open (" << httplib::to_string(res.error()) << ")";
+    EXPECT_EQ(res->status, 200);
+  }
+  for (int fd : idle) close(fd);
+  EXPECT_EQ(Get("/api/v1/experiments").status, 200);
+}
+
+// A silent connection is closed by the server after its read timeout, not held for ever.
+TEST_F(GatewayTest, SilentConnectionsAreClosed) {
+  gateway_.reset();
+  GatewayOptions o;
+  o.db_path = db_path_;
+  o.port = 0;
+  o.read_timeout_s = 0.3;
+  gateway_ = std::make_unique<Gateway>(o, farm_);
+  gateway_->Start();
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(gateway_->port()));
+  inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
+  ASSERT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
+  timeval tv{10, 0};  // the test's own limit: far beyond the server's 0.3 s
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  char buf[64];
+  const ssize_t n = recv(fd, buf, sizeof buf, 0);  // 0: the server closed the connection
+  EXPECT_EQ(n, 0) << "the server kept a silent connection open";
+  close(fd);
 }
 
 }  // namespace evogait::gateway

@@ -120,7 +120,8 @@ TEST(EvolveCli, ResumeAfterKillNineEqualsUninterrupted) {
   EXPECT_EQ(Count(db, "SELECT COUNT(*) FROM generations"), 4);
 }
 
-// Bad invocations: clear one-line errors, non-zero exit, nothing created for a bad config.
+// Bad invocations: clear one-line errors, exit code 2 as the README promises, nothing created
+// for a bad config.
 TEST(EvolveCli, BadInputIsRejected) {
   TempFiles tmp;
   const auto db = tmp.Path("x.sqlite");
@@ -132,9 +133,18 @@ TEST(EvolveCli, BadInputIsRejected) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("malformed JSON"), std::string::npos);
   r = RunCommand(Evolve() + " --db " + db + " --resume 77");
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("experiment 77 does not exist"), std::string::npos) << r.err;
   EXPECT_EQ(Count(db, "SELECT COUNT(*) FROM experiments"), 0);
   r = RunCommand(Evolve() + " --db " + db);
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--config"), std::string::npos) << r.err;
+  r = RunCommand(Evolve() + " --config /nonexistent/experiment.json --db " + db);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot open"), std::string::npos) << r.err;
+  r = RunCommand(Evolve() + " --config " + tmp.Write("ok.json", R"({"name": "x"})") + " --db " + db + " --threads 0");
+  EXPECT_EQ(r.exit_code, 2);
+  r = RunCommand(Evolve() + " --db " + db + " --resume 1 --bogus");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(Count(db, "SELECT COUNT(*) FROM experiments"), 0);
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "process_util.h"
@@ -18,9 +19,10 @@ std::string WriteTemp(const std::string& name, const std::string& text) {
   return path;
 }
 
-// Checks a failure: non-zero exit, one line on stderr that mentions `needle`, nothing on stdout.
+// Checks a bad input: exit code 2 (as the README promises), one line on stderr that mentions
+// `needle`, nothing on stdout.
 void ExpectOneLineError(const RunResult& r, const std::string& needle) {
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -28,22 +30,31 @@ void ExpectOneLineError(const RunResult& r, const std::string& needle) {
 
 }  // namespace
 
-// evaluate prints one JSON object with every promised indicator.
+// evaluate prints one JSON object with every indicator the README promises, and no other.
 TEST(SimCli, EvaluatePrintsIndicators) {
   const RunResult r = RunCommand(Sim() + " evaluate --genome " + kGenomes + "walking.json --duration 2 --seed 3");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* k : {"distance_m", "speed_mps", "lateral_deviation_m", "accumulated_deviation_m",
-                        "fell", "fall_time_s", "sim_time_s", "fitness"})
-    EXPECT_TRUE(j.contains(k)) << k;
+  const std::set<std::string> promised = {
+      "distance_m",   "speed_mps",    "lateral_deviation_m", "accumulated_deviation_m", "fell",
+      "fall_time_s",  "gait_time_s",  "sim_time_s",          "max_tilt_deg",            "min_torso_height_m",
+      "physics_steps", "foot_slip_mps", "flight_share",      "fitness"};
+  std::set<std::string> printed;
+  for (const auto& item : j.items()) printed.insert(item.key());
+  EXPECT_EQ(printed, promised);
+  EXPECT_EQ(j["physics_steps"].get<long long>(), 1500);  // 3 s at 2 ms
   EXPECT_NEAR(j["sim_time_s"].get<double>(), 3.0, 1e-6);
   EXPECT_FALSE(j["fell"].get<bool>());
 }
 
-// The same command twice prints byte-identical output.
+// The same command twice succeeds and prints byte-identical output.
 TEST(SimCli, EvaluateIsDeterministic) {
   const std::string cmd = Sim() + " evaluate --genome " + kGenomes + "walking.json --duration 2";
-  EXPECT_EQ(RunCommand(cmd).out, RunCommand(cmd).out);
+  const RunResult a = RunCommand(cmd), b = RunCommand(cmd);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  ASSERT_TRUE(nlohmann::json::parse(a.out).contains("distance_m")) << a.out;
+  EXPECT_EQ(a.out, b.out);
 }
 
 // --record writes a replayable trajectory file.
@@ -75,6 +86,20 @@ TEST(SimCli, BadInputGivesOneLineErrors) {
       "swing_amplitude");
   ExpectOneLineError(RunCommand(Sim() + " evaluate --genome " + kGenomes + "walking.json --duration -4"),
                      "duration_s");
+  ExpectOneLineError(RunCommand(Sim() + " evaluate --db /nonexistent.sqlite --evaluation 1"), "no such file");
+  ExpectOneLineError(RunCommand(Sim() + " validate --genome /nonexistent/genome.json"), "cannot open");
+  ExpectOneLineError(RunCommand(Sim() + " bench --genome /nonexistent/genome.json"), "cannot open");
+  ExpectOneLineError(RunCommand(Sim() + " evaluate --genome " + kGenomes + "walking.json --options /nonexistent.json"),
+                     "cannot open");
+}
+
+// Bad usage (an unknown flag or subcommand, a missing one, a bad value) exits 2 as well; --help 0.
+TEST(SimCli, BadUsageExitsTwo) {
+  EXPECT_EQ(RunCommand(Sim() + " evaluate --genome " + kGenomes + "walking.json --frobnicate").exit_code, 2);
+  EXPECT_EQ(RunCommand(Sim() + " fly").exit_code, 2);
+  EXPECT_EQ(RunCommand(Sim()).exit_code, 2);
+  EXPECT_EQ(RunCommand(Sim() + " validate --genome " + kGenomes + "walking.json --conditions 0").exit_code, 2);
+  EXPECT_EQ(RunCommand(Sim() + " --help").exit_code, 0);
 }
 
 // bench prints its figures as JSON.
