@@ -28,7 +28,7 @@
     <data_writer profile_name="evogait.reliable.writer">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>2048</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>8192</max_samples><max_instances>2048</max_instances><max_samples_per_instance>4</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
@@ -39,7 +39,7 @@
     <data_reader profile_name="evogait.reliable.reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>2048</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>8192</max_samples><max_instances>2048</max_instances><max_samples_per_instance>4</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>

@@ -9,3 +9,7 @@ add_dependencies(evolve_cli_tests evogait-evolve evogait-sim)
 evogait_add_test(distributed_tests SOURCES distributed_test.cpp LIBS evogait_local_evaluator)
 target_compile_definitions(distributed_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")
 add_dependencies(distributed_tests evogait-evolution evogait-simulator evogait-gateway)
+
+evogait_add_test(dds_failure_tests SOURCES dds_failure_test.cpp LIBS evogait_dds evogait_experiment PkgConfig::HTTPLIB)
+target_compile_definitions(dds_failure_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")
+add_dependencies(dds_failure_tests evogait-evolution evogait-simulator evogait-gateway)

@@ -20,20 +20,22 @@ std::string ProfileName(QosClass q, bool writer) {
 template <typename Qos>
 void SetCommonQos(Qos& q, QosClass c) {
   q.reliability().kind = RELIABLE_RELIABILITY_QOS;
-  auto limits = [&](int samples) {
-    q.resource_limits().max_samples = samples;
-    q.resource_limits().max_instances = samples;
-    q.resource_limits().max_samples_per_instance = 1;
+  auto limits = [&](int instances, int per_instance) {
+    q.resource_limits().max_samples = instances * per_instance;
+    q.resource_limits().max_instances = instances;
+    q.resource_limits().max_samples_per_instance = per_instance;
   };
   switch (c) {
     case QosClass::kReliable:
+      // Several samples per request id: a client that reuses an id while the first result is
+      // still unacknowledged (a reader that died but has not yet timed out) still gets its answer.
       q.history().kind = KEEP_ALL_HISTORY_QOS;
-      limits(2048);
+      limits(2048, 4);
       break;
     case QosClass::kState:
       q.history().kind = KEEP_LAST_HISTORY_QOS;
       q.history().depth = 1;
-      limits(256);
+      limits(256, 1);
       q.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
       q.liveliness().kind = AUTOMATIC_LIVELINESS_QOS;
       q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(3, 0);

@@ -1,0 +1,297 @@
+// The DDS failure paths with real processes on loopback DDS: a worker refusing a request (bad
+// genome, another protocol version) with its error code, a request id used twice, a worker
+// that refuses everything, and a running experiment cancelled through the gateway.
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include <condition_variable>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <regex>
+
+#include "evogait/dds/convert.h"
+#include "evogait/dds/participant.h"
+#include "evogait/experiment/experiment_config.h"
+#include "evogait/sim/indicator_table.h"
+#include "evogait/sim/trial_json.h"
+#include "evogait/store/store.h"
+#include "evogaitPubSubTypes.h"
+#include "service_process.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace dds = evogait::dds;
+namespace msg = evogait::msg;
+namespace sim = evogait::sim;
+namespace store = evogait::store;
+namespace gait = evogait::gait;
+namespace experiment = evogait::experiment;
+using evogait::ErrorCode;
+using evogait::HttpStatus;
+
+// This process on the same loopback profile and private domain as the services it starts.
+void JoinTestDomain() {
+  setenv("FASTRTPS_DEFAULT_PROFILES_FILE", (std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/config/dds/loopback.xml").c_str(), 1);
+  setenv("EVOGAIT_DDS_DOMAIN", std::to_string(TestDomain()).c_str(), 1);
+}
+
+// A client of the simulator workers: sends requests, collects every result by request id.
+class Client {
+ public:
+  Client()
+      : participant_("evogait-test-client"),
+        requests_(participant_, dds::topics::kEvaluationRequest, dds::QosClass::kReliable) {
+    results_ = std::make_unique<dds::Reader<msg::EvaluationResult, msg::EvaluationResultPubSubType>>(
+        participant_, dds::topics::kEvaluationResult, dds::QosClass::kReliable,
+        [this](const msg::EvaluationResult& r, const eprosima::fastdds::dds::SampleInfo&) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          results_by_id_[r.request_id()].push_back(r);
+          cv_.notify_all();
+        });
+    status_ = std::make_unique<dds::Reader<msg::WorkerStatus, msg::WorkerStatusPubSubType>>(
+        participant_, dds::topics::kWorkerStatus, dds::QosClass::kState,
+        [this](const msg::WorkerStatus& s, const eprosima::fastdds::dds::SampleInfo&) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          workers_.insert(s.worker_id());
+          cv_.notify_all();
+        });
+  }
+  ~Client() {
+    results_.reset();
+    status_.reset();
+  }
+
+  bool WaitForWorker(const std::string& id, double timeout_s) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return workers_.count(id) > 0; }) &&
+           WaitMatched(timeout_s);
+  }
+  bool WaitMatched(double timeout_s) {
+    return WaitFor([&] { return requests_.MatchedReaders() > 0 && results_->MatchedWriters() > 0; }, timeout_s);
+  }
+
+  msg::EvaluationRequest Request(const std::string& request_id, const std::string& worker, double duration_s = 0.5) {
+    msg::EvaluationRequest r;
+    r.request_id(request_id);
+    r.worker_id(worker);
+    r.protocol_version(dds::kProtocolVersion);
+    gait::Genome g;  // the neutral stance
+    r.genes(dds::ToMsg(g));
+    sim::TrialOptions o;
+    o.duration_s = duration_s;
+    o.settle_s = 0.2;
+    r.trial_options_json(sim::ToJson(o).dump());
+    return r;
+  }
+  void Send(const msg::EvaluationRequest& r) { ASSERT_TRUE(requests_.Write(r)); }
+  // Waits until `n` results for `request_id` arrived (or the timeout); returns them all.
+  std::vector<msg::EvaluationResult> Results(const std::string& request_id, std::size_t n, double timeout_s) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return results_by_id_[request_id].size() >= n; });
+    return results_by_id_[request_id];
+  }
+
+ private:
+  dds::Participant participant_;
+  dds::Writer<msg::EvaluationRequest, msg::EvaluationRequestPubSubType> requests_;
+  std::unique_ptr<dds::Reader<msg::EvaluationResult, msg::EvaluationResultPubSubType>> results_;
+  std::unique_ptr<dds::Reader<msg::WorkerStatus, msg::WorkerStatusPubSubType>> status_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::map<std::string, std::vector<msg::EvaluationResult>> results_by_id_;
+  std::set<std::string> workers_;
+};
+
+class DdsFailures : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { JoinTestDomain(); }
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("evogait-ddsfail-" + std::to_string(getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    db_ = (dir_ / "results.sqlite").string();
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  std::string Log(const std::string& name) const { return (dir_ / (name + ".log")).string(); }
+
+  fs::path dir_;
+  std::string db_;
+};
+
+// A genome the worker cannot run gets a refusal with the invalid-argument code and a message
+// naming the gene, not silence; the worker keeps serving.
+TEST_F(DdsFailures, WorkerRefusesABadGenomeWithItsCode) {
+  ServiceProcess worker("evogait-simulator", {"--threads", "1", "--id", "refuser"}, Log("worker"));
+  Client client;
+  ASSERT_TRUE(client.WaitForWorker("refuser", 30));
+  auto bad = client.Request("bad-genome", "refuser");
+  auto genes = bad.genes();
+  genes.frequency_hz(9.0);
+  bad.genes(genes);
+  client.Send(bad);
+  const auto refused = client.Results("bad-genome", 1, 30);
+  ASSERT_EQ(refused.size(), 1u);
+  EXPECT_FALSE(refused[0].ok());
+  EXPECT_EQ(refused[0].error_code(), msg::ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(refused[0].error().find("frequency_hz"), std::string::npos) << refused[0].error();
+  EXPECT_EQ(dds::ErrorFromResult(refused[0]).code(), ErrorCode::kInvalidArgument);
+  EXPECT_EQ(HttpStatus(dds::ErrorFromResult(refused[0]).code()), 400);
+
+  client.Send(client.Request("good", "refuser"));
+  const auto good = client.Results("good", 1, 60);
+  ASSERT_EQ(good.size(), 1u);
+  EXPECT_TRUE(good[0].ok()) << good[0].error();
+  EXPECT_EQ(good[0].indicators().size(), sim::kIndicators.size());
+}
+
+// A request of another protocol version is refused with ERROR_UNSUPPORTED_VERSION.
+TEST_F(DdsFailures, ProtocolMismatchIsRefused) {
+  ServiceProcess worker("evogait-simulator", {"--threads", "1", "--id", "versioned"}, Log("worker"));
+  Client client;
+  ASSERT_TRUE(client.WaitForWorker("versioned", 30));
+  auto old = client.Request("old-client", "versioned");
+  old.protocol_version(dds::kProtocolVersion - 1);
+  client.Send(old);
+  const auto r = client.Results("old-client", 1, 30);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_FALSE(r[0].ok());
+  EXPECT_EQ(r[0].error_code(), msg::ERROR_UNSUPPORTED_VERSION);
+  EXPECT_NE(r[0].error().find("protocol_version"), std::string::npos) << r[0].error();
+  EXPECT_EQ(HttpStatus(dds::FromMsg(r[0].error_code())), 502);
+}
+
+// A client that reuses a request id within seconds gets a result for each request, never
+// silence: the result topic keeps several samples per request id.
+TEST_F(DdsFailures, ReusedRequestIdGetsEveryResult) {
+  ServiceProcess worker("evogait-simulator", {"--threads", "2", "--id", "reused"}, Log("worker"));
+  Client client;
+  ASSERT_TRUE(client.WaitForWorker("reused", 30));
+  const auto request = client.Request("same-id", "reused", 0.2);
+  client.Send(request);
+  ASSERT_EQ(client.Results("same-id", 1, 60).size(), 1u);
+  client.Send(request);  // again, right after the first result
+  client.Send(request);  // and a third time while the second may still run
+  const auto all = client.Results("same-id", 3, 60);
+  ASSERT_EQ(all.size(), 3u) << "a reused request id went unanswered";
+  for (const auto& r : all) {
+    EXPECT_TRUE(r.ok()) << r.error();
+    // Deterministic: every answer carries the same indicators.
+    EXPECT_EQ(dds::ResultFromMsg(r).indicators.distance_m, dds::ResultFromMsg(all[0]).indicators.distance_m);
+  }
+  EXPECT_EQ(ReadAll(Log("worker")).find("could not publish"), std::string::npos) << ReadAll(Log("worker"));
+}
+
+// A worker that refuses every trial: the evolution service marks the experiment failed with the
+// worker's own message (it does not hang, and does not retry for ever).
+TEST_F(DdsFailures, ExperimentFailsWithTheWorkersRefusal) {
+  experiment::ExperimentConfig c;
+  c.name = "refused";
+  c.population_size = 4;
+  c.generations = 1;
+  c.trial.duration_s = 0.5;
+  experiment::Validate(c);
+  std::int64_t id = 0;
+  {
+    auto s = store::Store::Open(db_);
+    id = s->CreateExperiment(c.name, c.algorithm, experiment::ToJson(c).dump(), 0, 4);
+  }
+  // The refusing worker: this test process, announcing itself and answering ok = false.
+  dds::Participant p("evogait-test-refusing-worker");
+  dds::Writer<msg::WorkerStatus, msg::WorkerStatusPubSubType> status(p, dds::topics::kWorkerStatus, dds::QosClass::kState);
+  dds::Writer<msg::EvaluationResult, msg::EvaluationResultPubSubType> results(p, dds::topics::kEvaluationResult,
+                                                                            dds::QosClass::kReliable);
+  std::mutex mutex;
+  std::vector<msg::EvaluationRequest> pending;
+  dds::Reader<msg::EvaluationRequest, msg::EvaluationRequestPubSubType> requests(
+      p, dds::topics::kEvaluationRequest, dds::QosClass::kReliable,
+      [&](const msg::EvaluationRequest& r, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(mutex);
+        pending.push_back(r);
+      });
+  ServiceProcess evolution("evogait-evolution", {"--db", db_, "--poll", "0.2"}, Log("evolution"));
+  auto status_of = [&] { return store::Store::Open(db_)->GetExperiment(id)->status; };
+  const bool failed = WaitFor(
+      [&] {
+        msg::WorkerStatus st;
+        st.worker_id("no-thanks");
+        st.host("test");
+        st.capacity(1);
+        st.protocol_version(dds::kProtocolVersion);
+        status.Write(st);
+        std::vector<msg::EvaluationRequest> todo;
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          todo.swap(pending);
+        }
+        for (const auto& r : todo) {
+          msg::EvaluationResult out;
+          out.request_id(r.request_id());
+          out.worker_id("no-thanks");
+          out.ok(false);
+          out.error_code(msg::ERROR_INVALID_ARGUMENT);
+          out.error("trial.physics: this worker refuses everything");
+          results.Write(out);
+        }
+        return status_of() == store::ExperimentStatus::kFailed;
+      },
+      60);
+  ASSERT_TRUE(failed) << store::ToString(status_of());
+  const auto row = store::Store::Open(db_)->GetExperiment(id);
+  EXPECT_NE(row->error.find("this worker refuses everything"), std::string::npos) << row->error << "\n" << ReadAll(Log("evolution"));
+  EXPECT_NE(row->error.find("no-thanks"), std::string::npos) << row->error;
+  EXPECT_EQ(row->evaluations_done, 0);
+}
+
+// A running experiment cancelled through the gateway stays cancelled: the evolution service
+// stops it, stores nothing more, and never marks it completed.
+TEST_F(DdsFailures, CancellingARunningExperimentThroughTheServices) {
+  ServiceProcess evolution("evogait-evolution", {"--db", db_, "--poll", "0.2"}, Log("evolution"));
+  ServiceProcess worker("evogait-simulator", {"--threads", "1", "--id", "canceller"}, Log("worker"));
+  ServiceProcess gateway("evogait-gateway", {"--db", db_, "--port", "0"}, Log("gateway"));
+  int port = 0;
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        std::smatch m;
+        const std::string log = ReadAll(Log("gateway"));
+        if (!std::regex_search(log, m, std::regex("listening on http://127\\.0\\.0\\.1:([0-9]+)"))) return false;
+        port = std::stoi(m[1]);
+        return true;
+      },
+      30));
+  httplib::Client http("127.0.0.1", port);
+  const nlohmann::json config = {{"name", "to-cancel"},
+                                 {"population_size", 4},
+                                 {"generations", 50},
+                                 {"initial", "stance"},
+                                 {"trial", {{"duration_s", 1}}}};
+  const auto submitted = http.Post("/api/v1/experiments", config.dump(), "application/json");
+  ASSERT_TRUE(submitted);
+  ASSERT_EQ(submitted->status, 201) << submitted->body;
+  const auto id = nlohmann::json::parse(submitted->body)["id"].get<std::int64_t>();
+  auto row = [&] { return *store::Store::Open(db_)->GetExperiment(id); };
+  ASSERT_TRUE(WaitFor([&] { return row().evaluations_done >= 2; }, 120)) << store::ToString(row().status);
+  const auto cancel = http.Post("/api/v1/experiments/" + std::to_string(id) + "/cancel");
+  ASSERT_TRUE(cancel);
+  ASSERT_EQ(cancel->status, 200) << cancel->body;
+  EXPECT_EQ(nlohmann::json::parse(cancel->body)["status"], "cancelled");
+  // The evolution service notices, stops the run and logs it.
+  ASSERT_TRUE(WaitFor([&] { return ReadAll(Log("evolution")).find("experiment " + std::to_string(id) + " cancelled") !=
+                                   std::string::npos; },
+                      30))
+      << ReadAll(Log("evolution"));
+  const long long stored = row().evaluations_done;
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  EXPECT_EQ(row().status, store::ExperimentStatus::kCancelled);
+  EXPECT_LE(row().evaluations_done, stored + 1);  // at most one trial that was already running
+  EXPECT_LT(row().evaluations_done, 200);
+  const auto again = http.Post("/api/v1/experiments/" + std::to_string(id) + "/cancel");
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->status, 409);
+}
+
+}  // namespace
