@@ -122,10 +122,40 @@ TEST(ExperimentConfig, TrialSeedsAreDistinctAndStable) {
 TEST(ExperimentConfig, StanceSeedsTheFirstPopulation) {
   auto j = Demo();
   j["initial"] = "stance";
+  j["fixed_genes"] = nlohmann::json::object();  // every gene free, so the stance is unchanged
   auto opt = MakeOptimizer(ExperimentConfigFromJson(j));
   const auto first = opt->Ask();
   const auto stance = gait::ToVector(StanceGenome());
   EXPECT_EQ(first[0], std::vector<double>(stance.begin(), stance.end()));
+}
+
+// The defaults a new user gets with {"name": "first"} are the documented ones that learn: the
+// stance-seeded population, the upright fitness, mutation rate 0.2, the frequency fixed at
+// 2 Hz; a given fixed_genes replaces the default set, and a given trial or fitness section
+// keeps the defaults it does not mention.
+TEST(ExperimentConfig, DefaultsThatLearn) {
+  const auto c = ExperimentConfigFromJson({{"name", "first"}});
+  EXPECT_EQ(c.initial, "stance");
+  EXPECT_EQ(c.trial.fitness.preset, sim::FitnessPreset::kUpright);
+  EXPECT_EQ(c.ga.mutation_rate, 0.2);
+  EXPECT_EQ(c.fixed_genes, (std::map<std::string, double>{{"frequency_hz", 2.0}}));
+  auto opt = MakeOptimizer(c);
+  for (const auto& p : opt->Ask()) EXPECT_EQ(p[0], 2.0);  // frequency_hz is gene 0
+  const auto free = ExperimentConfigFromJson({{"name", "free"}, {"fixed_genes", nlohmann::json::object()}});
+  EXPECT_TRUE(free.fixed_genes.empty());
+  const auto other = ExperimentConfigFromJson({{"name", "o"}, {"fixed_genes", {{"swing_amplitude", 0}}}});
+  EXPECT_EQ(other.fixed_genes, (std::map<std::string, double>{{"swing_amplitude", 0.0}}));
+  const auto trial = ExperimentConfigFromJson({{"name", "t"}, {"trial", {{"duration_s", 5}}}});
+  EXPECT_EQ(trial.trial.fitness.preset, sim::FitnessPreset::kUpright);
+  EXPECT_EQ(trial.trial.duration_s, 5.0);
+  const auto weights = ExperimentConfigFromJson({{"name", "w"}, {"fitness", {{"slip_weight", 1}}}});
+  EXPECT_EQ(weights.trial.fitness.preset, sim::FitnessPreset::kUpright);
+  EXPECT_EQ(weights.trial.fitness.slip_weight, 1.0);
+  // The stored form carries every default explicitly, so a stored experiment replays the same
+  // even if the defaults change later.
+  const auto stored = ToJson(c);
+  EXPECT_EQ(stored["initial"], "stance");
+  EXPECT_EQ(stored["fixed_genes"]["frequency_hz"], 2.0);
 }
 
 }  // namespace evogait::experiment

@@ -119,12 +119,13 @@ ExperimentConfig ExperimentConfigFromJson(const nlohmann::json& j) {
   if (j.contains("trial")) {
     if (j["trial"].is_object() && j["trial"].contains("fitness") && j.contains("fitness"))
       ThrowInvalid("fitness: given both at the top level and in trial");
-    c.trial = sim::TrialOptionsFromJson(j["trial"], "trial");
+    c.trial = sim::TrialOptionsFromJson(j["trial"], "trial", c.trial);
   }
-  if (j.contains("fitness")) c.trial.fitness = sim::FitnessOptionsFromJson(j["fitness"], "fitness");
+  if (j.contains("fitness")) c.trial.fitness = sim::FitnessOptionsFromJson(j["fitness"], "fitness", c.trial.fitness);
   if (j.contains("fixed_genes")) {
     const auto& f = j["fixed_genes"];
     if (!f.is_object()) ThrowInvalid("fixed_genes: expected a JSON object");
+    c.fixed_genes.clear();  // the given set replaces the default one
     for (const auto& item : f.items()) c.fixed_genes[item.key()] = ReadNumber(f, item.key(), "fixed_genes");
   }
   if (j.contains("robust")) c.robust = sim::RobustOptionsFromJson(j["robust"], "robust");

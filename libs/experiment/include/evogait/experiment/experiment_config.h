@@ -34,19 +34,31 @@ inline constexpr long long kMaxEvaluations = 200000;
 inline constexpr double kMaxTrialDurationS = 60.0;
 
 struct ExperimentConfig {
+  // The defaults are the choices that learn a walking gait in a small budget (docs/evolution.md,
+  // "Defaults"): the first population around the standing stance, the upright fitness (a fall
+  // later scores more, so early generations have a gradient), a mutation rate of 0.2 and the
+  // frequency fixed at 2 Hz as the paper fixes it (give "fixed_genes": {} to search it too).
   std::string name = "experiment";
   std::string algorithm = "ga";  // ga, cmaes, random, grid
   int population_size = 20;
   int generations = 10;
   std::uint64_t seed = 0;
-  evolve::GaOptions ga;
+  evolve::GaOptions ga = [] {
+    evolve::GaOptions g;
+    g.mutation_rate = 0.2;
+    return g;
+  }();
   evolve::CmaesOptions cmaes;
   bool snap_to_levels = false;
-  std::map<std::string, double> fixed_genes;
-  std::string initial = "uniform";  // uniform, stance
+  std::map<std::string, double> fixed_genes = {{"frequency_hz", 2.0}};
+  std::string initial = "stance";  // uniform, stance
   std::vector<gait::Genome> initial_genomes;
   double initial_spread = 0.1;
-  sim::TrialOptions trial;  // trial.fitness holds the "fitness" section
+  sim::TrialOptions trial = [] {  // trial.fitness holds the "fitness" section
+    sim::TrialOptions t;
+    t.fitness.preset = sim::FitnessPreset::kUpright;
+    return t;
+  }();
   sim::RobustOptions robust;  // "robust": {"conditions", "aggregate", "k", "ranges"}
 
   // Upper bound of evaluations: population x generations (the grid may have fewer points).
