@@ -17,6 +17,9 @@ void Dispatcher::Requeue(const TaskKey& t) {
 
 std::vector<std::string> Dispatcher::ExpireWorkers(double now_s) {
   std::vector<std::string> dead;
+  // Lost trials go back to the front of their queues in their original order (the earliest
+  // generation and individual first), ahead of the trials that were never sent.
+  std::vector<TaskKey> lost;
   for (auto it = workers_.begin(); it != workers_.end();) {
     if (now_s - it->second.last_seen_s <= options_.worker_timeout_s) {
       ++it;
@@ -26,9 +29,8 @@ std::vector<std::string> Dispatcher::ExpireWorkers(double now_s) {
     for (const auto& r : it->second.requests) {
       auto f = in_flight_.find(r);
       if (f == in_flight_.end()) continue;
-      const TaskKey t = f->second.task;
+      lost.push_back(f->second.task);
       in_flight_.erase(f);
-      Requeue(t);
     }
     it = workers_.erase(it);
   }
@@ -39,11 +41,13 @@ std::vector<std::string> Dispatcher::ExpireWorkers(double now_s) {
       auto w = workers_.find(it->second.worker_id);
       if (w != workers_.end()) w->second.requests.erase(it->first);
       it = in_flight_.erase(it);
-      Requeue(t);
+      lost.push_back(t);
     } else {
       ++it;
     }
   }
+  std::sort(lost.begin(), lost.end());
+  for (auto t = lost.rbegin(); t != lost.rend(); ++t) Requeue(*t);
   return dead;
 }
 

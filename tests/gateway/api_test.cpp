@@ -15,6 +15,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -1031,6 +1032,56 @@ TEST_F(GatewayTest, SilentConnectionsAreClosed) {
   const ssize_t n = recv(fd, buf, sizeof buf, 0);  // 0: the server closed the connection
   EXPECT_EQ(n, 0) << "the server kept a silent connection open";
   close(fd);
+}
+
+// The field names of every view, with their JSON types, pinned by a golden file that a person
+// wrote and reviews (tests/gateway/golden/api_fields.json), not by the gateway's serializer.
+// EVOGAIT_UPDATE_GOLDEN=1 rewrites the file from the responses, for a deliberate change.
+void Shape(const json& j, const std::string& path, std::map<std::string, std::string>& out) {
+  const char* type = j.is_object() ? "object" : j.is_array() ? "array" : j.is_boolean() ? "boolean"
+                     : j.is_number_integer() ? "integer" : j.is_number() ? "number" : j.is_string() ? "string" : "null";
+  if (!path.empty()) out[path] = type;
+  if (j.is_object())
+    for (const auto& item : j.items()) Shape(item.value(), path.empty() ? item.key() : path + "." + item.key(), out);
+  if (j.is_array() && !j.empty()) Shape(j[0], path + "[]", out);
+}
+
+TEST_F(GatewayTest, FieldNamesMatchTheGoldenFile) {
+  const auto id = Insert(SmallExperiment("golden"), "running");
+  {
+    auto s = Db();
+    for (int i = 0; i < 2; ++i) s->InsertEvaluation(Row(id, 0, i, 0.2 + 0.1 * i));
+    s->InsertGeneration({id, 0, 0.3, 0.25, 0.2, 0.01, 2, ""});
+  }
+  const std::string e = "/api/v1/experiments/" + std::to_string(id);
+  std::map<std::string, std::map<std::string, std::string>> shapes;
+  auto add = [&](const std::string& name, const Reply& r) {
+    ASSERT_EQ(r.status / 100, 2) << name << ": " << r.body;
+    Shape(r.Json(), "", shapes[name]);
+  };
+  add("GET /experiments", Get("/api/v1/experiments"));
+  add("GET /experiments/{id}", Get(e));
+  add("GET /experiments/{id}/generations", Get(e + "/generations"));
+  add("GET /experiments/{id}/evaluations", Get(e + "/evaluations"));
+  add("GET /experiments/{id}/best", Get(e + "/best"));
+  add("GET /workers", Get("/api/v1/workers"));
+  add("GET /healthz", Get("/api/v1/healthz"));
+  add("POST /experiments", Post("/api/v1/experiments", SmallExperiment("golden-2")));
+  add("POST /evaluations", Post("/api/v1/evaluations", {{"genome", WalkingGenome()}, {"trial", {{"duration_s", 0.2}}}}));
+  const auto csv = Get(e + "/evaluations?format=csv");
+  json actual = json::object();
+  for (const auto& [name, fields] : shapes) actual[name] = fields;
+  actual["CSV header"] = csv.body.substr(0, csv.body.find('\n'));
+  const std::string golden = std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/tests/gateway/golden/api_fields.json";
+  if (const char* u = std::getenv("EVOGAIT_UPDATE_GOLDEN"); u && std::string(u) == "1") {
+    std::ofstream(golden) << actual.dump(2) << "\n";
+    GTEST_SKIP() << "rewrote " << golden;
+  }
+  const json expected = json::parse(ReadText(golden), nullptr, false);
+  ASSERT_FALSE(expected.is_discarded()) << "cannot read " << golden;
+  for (const auto& item : expected.items())
+    EXPECT_EQ(actual[item.key()], item.value()) << item.key() << " differs from the golden file";
+  EXPECT_EQ(actual.size(), expected.size());
 }
 
 }  // namespace evogait::gateway

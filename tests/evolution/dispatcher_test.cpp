@@ -1,0 +1,155 @@
+// The dispatcher's bookkeeping on its own: no DDS, time passed in by the test.
+#include "dispatcher.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+namespace evogait::evolution {
+namespace {
+
+TaskKey T(std::int64_t e, int i) { return {e, 0, i}; }
+
+std::map<std::string, int> PerWorker(const std::vector<Assignment>& a) {
+  std::map<std::string, int> n;
+  for (const auto& x : a) ++n[x.worker_id];
+  return n;
+}
+
+}  // namespace
+
+// A live worker is kept at capacity + prefetch; nothing goes to a worker never seen.
+TEST(Dispatcher, FillsEachWorkerToCapacityPlusPrefetch) {
+  Dispatcher d({3.0, 300.0, 1});
+  for (int i = 0; i < 10; ++i) d.Enqueue(T(1, i));
+  EXPECT_TRUE(d.Assign(0.0).empty());
+  d.WorkerSeen("a", 2, 0.0);
+  d.WorkerSeen("b", 1, 0.0);
+  const auto first = d.Assign(0.0);
+  EXPECT_EQ(PerWorker(first), (std::map<std::string, int>{{"a", 3}, {"b", 2}}));
+  EXPECT_TRUE(d.Assign(0.1).empty());  // full
+  EXPECT_EQ(d.queued(), 5u);
+  EXPECT_EQ(d.in_flight(), 5u);
+  // One result frees one slot on that worker, which gets the next task at once.
+  ASSERT_TRUE(d.Complete(first[0].request_id));
+  const auto next = d.Assign(0.2);
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_EQ(next[0].worker_id, first[0].worker_id);
+}
+
+// A task whose request timed out on a live worker is sent again with a new request id; the
+// first result of either attempt completes it and the other is ignored.
+TEST(Dispatcher, ResendsAfterARequestTimesOut) {
+  Dispatcher d({1000.0, 10.0, 0});
+  d.WorkerSeen("slow", 1, 0.0);
+  d.Enqueue(T(1, 0));
+  const auto first = d.Assign(0.0);
+  ASSERT_EQ(first.size(), 1u);
+  d.WorkerSeen("slow", 1, 5.0);
+  EXPECT_TRUE(d.ExpireWorkers(5.0).empty());
+  EXPECT_TRUE(d.Assign(5.0).empty());  // not yet timed out
+  d.WorkerSeen("slow", 1, 11.0);
+  EXPECT_TRUE(d.ExpireWorkers(11.0).empty());  // the worker lives; the request timed out
+  const auto second = d.Assign(11.0);
+  ASSERT_EQ(second.size(), 1u);
+  EXPECT_EQ(second[0].task, first[0].task);
+  EXPECT_NE(second[0].request_id, first[0].request_id);
+  // The late first attempt answers first: it completes the task...
+  const auto done = d.Complete(first[0].request_id);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(*done, T(1, 0));
+  // ...and the second attempt's result is a duplicate.
+  EXPECT_FALSE(d.Complete(second[0].request_id));
+  EXPECT_EQ(d.in_flight(), 0u);
+  EXPECT_EQ(d.queued(), 0u);
+}
+
+// A silent worker is declared dead; its trials go back to the front of the queue and to the
+// others; its late results still count once, and never twice.
+TEST(Dispatcher, DeadWorkersTrialsGoToOthers) {
+  Dispatcher d({3.0, 300.0, 0});
+  d.WorkerSeen("victim", 2, 0.0);
+  for (int i = 0; i < 3; ++i) d.Enqueue(T(1, i));
+  const auto lost = d.Assign(0.0);
+  ASSERT_EQ(lost.size(), 2u);
+  d.WorkerSeen("survivor", 1, 3.5);
+  EXPECT_EQ(d.ExpireWorkers(3.5), std::vector<std::string>{"victim"});
+  const auto resent = d.Assign(3.5);
+  ASSERT_EQ(resent.size(), 1u);
+  EXPECT_EQ(resent[0].worker_id, "survivor");
+  EXPECT_EQ(resent[0].task, lost[0].task);  // the front of the queue: the oldest lost trial
+  // A late result from the dead worker for its second trial still completes it, once.
+  EXPECT_TRUE(d.Complete(lost[1].request_id));
+  EXPECT_FALSE(d.Complete(lost[1].request_id));
+  EXPECT_TRUE(d.Complete(resent[0].request_id));
+  EXPECT_EQ(d.queued(), 1u);  // T(1, 2) still waits
+}
+
+// Unknown and malformed request ids complete nothing.
+TEST(Dispatcher, UnknownResultsAreIgnored) {
+  Dispatcher d;
+  d.WorkerSeen("w", 1, 0.0);
+  d.Enqueue(T(1, 0));
+  ASSERT_EQ(d.Assign(0.0).size(), 1u);
+  EXPECT_FALSE(d.Complete("gateway-123-4"));
+  EXPECT_FALSE(d.Complete("9-0-0-77"));  // a task nobody queued
+  EXPECT_FALSE(d.Complete(""));
+  EXPECT_EQ(d.in_flight(), 1u);
+}
+
+// Dropping an experiment (cancelled) forgets its queued and running trials: they are not sent,
+// their results are ignored, and the other experiment's work is untouched.
+TEST(Dispatcher, DroppedExperimentsTrialsAreForgotten) {
+  Dispatcher d({3.0, 300.0, 0});
+  d.WorkerSeen("w", 2, 0.0);
+  for (int i = 0; i < 4; ++i) {
+    d.Enqueue(T(1, i));
+    d.Enqueue(T(2, i));
+  }
+  const auto running = d.Assign(0.0);
+  ASSERT_EQ(running.size(), 2u);
+  d.DropExperiment(1);
+  for (const auto& a : running) {
+    if (a.task.experiment_id == 1) {
+      EXPECT_FALSE(d.Complete(a.request_id));
+    }
+  }
+  std::set<std::int64_t> experiments;
+  for (int round = 0; round < 4; ++round)
+    for (const auto& a : d.Assign(1.0 + round)) {
+      experiments.insert(a.task.experiment_id);
+      d.Complete(a.request_id);
+    }
+  EXPECT_EQ(experiments, std::set<std::int64_t>{2});
+  EXPECT_EQ(d.queued(), 0u);
+}
+
+// Experiments share the workers round robin: with three experiments queued, every window of
+// three consecutive assignments serves each of them once.
+TEST(Dispatcher, ExperimentsShareWorkersFairly) {
+  Dispatcher d({3.0, 300.0, 0});
+  for (std::int64_t e = 1; e <= 3; ++e)
+    for (int i = 0; i < 5; ++i) d.Enqueue(T(e, i));
+  d.WorkerSeen("w", 1, 0.0);
+  std::vector<std::int64_t> order;
+  for (int step = 0; step < 15; ++step) {
+    const auto a = d.Assign(step);
+    ASSERT_EQ(a.size(), 1u) << "step " << step;
+    order.push_back(a[0].task.experiment_id);
+    ASSERT_TRUE(d.Complete(a[0].request_id));
+  }
+  for (std::size_t k = 0; k + 3 <= order.size(); k += 3)
+    EXPECT_EQ((std::set<std::int64_t>{order[k], order[k + 1], order[k + 2]}), (std::set<std::int64_t>{1, 2, 3}))
+        << "window " << k;
+}
+
+// Enqueuing a task twice queues it once.
+TEST(Dispatcher, EnqueueIsIdempotent) {
+  Dispatcher d;
+  d.Enqueue(T(1, 0));
+  d.Enqueue(T(1, 0));
+  EXPECT_EQ(d.queued(), 1u);
+}
+
+}  // namespace evogait::evolution
