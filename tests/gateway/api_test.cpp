@@ -583,7 +583,7 @@ TEST_F(GatewayTest, EvaluateWithoutRecord) {
   EXPECT_EQ(j["indicators"]["physics_steps"].get<long long>(), direct.physics_steps);
   EXPECT_EQ(j["fitness"].get<double>(), direct.fitness);
   EXPECT_EQ(j["worker"], "local-test");
-  EXPECT_GE(j["wall_time_s"].get<double>(), 0.0);
+  EXPECT_GT(j["wall_time_s"].get<double>(), 0.0);  // measured, not left at its default
   EXPECT_FALSE(j.contains("trajectory"));
   EXPECT_EQ(farm_.last_timeout_s, 77);
   EXPECT_EQ(Snapshot(db_path_), before);  // single evaluations are not stored

@@ -45,7 +45,7 @@ TEST(LocalFarm, EvaluateMatchesTheSimulator) {
   EXPECT_EQ(out.result.indicators.distance_m, direct.indicators.distance_m);
   EXPECT_EQ(out.result.physics_steps, direct.physics_steps);
   EXPECT_EQ(out.worker, "local-test");
-  EXPECT_GE(out.wall_time_s, 0.0);
+  EXPECT_GT(out.wall_time_s, 0.0);  // measured, not left at its default
   EXPECT_FALSE(out.trajectory.has_value());
 }
 

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <set>
+#include <thread>
 
 #include "evogait/common/error.h"
 #include "sim_test_util.h"
@@ -34,7 +36,7 @@ TEST(LocalEvaluator, RunsEveryJobOnceWithLoneTrialResults) {
     seen.insert(i);
     distance[i] = o.result.indicators.distance_m;
     EXPECT_EQ(o.worker, "test");
-    EXPECT_GE(o.wall_time_s, 0.0);
+    EXPECT_GT(o.wall_time_s, 0.0);  // measured, not left at its default
   });
   EXPECT_EQ(seen.size(), 7u);
   for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -61,6 +63,23 @@ TEST(LocalEvaluator, InvalidJobIsAnError) {
   auto jobs = Jobs(2);
   jobs[1].genome.knee_pitch_offset_deg = 500;
   EXPECT_THROW(ev.Evaluate(jobs, [](std::size_t, const EvaluationOutcome&) {}), Error);
+}
+
+// on_done runs on the thread that called Evaluate, one call at a time, while the trials run on
+// the pool's threads.
+TEST(LocalEvaluator, CallbacksRunOnTheCallersThread) {
+  LocalEvaluator ev(Nao(), 3, "test");
+  const auto caller = std::this_thread::get_id();
+  std::atomic<int> inside{0};
+  int max_inside = 0, calls = 0;
+  ev.Evaluate(Jobs(6), [&](std::size_t, const EvaluationOutcome&) {
+    EXPECT_EQ(std::this_thread::get_id(), caller);
+    max_inside = std::max(max_inside, ++inside);
+    ++calls;
+    --inside;
+  });
+  EXPECT_EQ(calls, 6);
+  EXPECT_EQ(max_inside, 1);
 }
 
 // An empty batch returns at once.

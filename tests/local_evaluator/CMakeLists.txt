@@ -1,0 +1,2 @@
+evogait_add_test(local_evaluator_tests SOURCES local_evaluator_test.cpp LIBS evogait_local_evaluator)
+target_include_directories(local_evaluator_tests PRIVATE ${EVOGAIT_SOURCE_DIR}/tests/sim)
