@@ -13,3 +13,7 @@ add_dependencies(distributed_tests evogait-evolution evogait-simulator evogait-g
 evogait_add_test(dds_failure_tests SOURCES dds_failure_test.cpp LIBS evogait_dds evogait_experiment PkgConfig::HTTPLIB)
 target_compile_definitions(dds_failure_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")
 add_dependencies(dds_failure_tests evogait-evolution evogait-simulator evogait-gateway)
+
+evogait_add_test(layering_tests SOURCES layering_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(layering_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")
+add_dependencies(layering_tests evogait-simulator evogait-gateway evogait-evolution)
