@@ -42,14 +42,30 @@ std::int64_t Submit(const std::string& db, const experiment::ExperimentConfig& c
   return s->CreateExperiment(c.name, c.algorithm, experiment::ToJson(c).dump(), 99, experiment::PlannedEvaluations(c));
 }
 
+// Evaluations per second from the first to the last stored evaluation, the same measure for
+// the in-process runner and the distributed system (start-up excluded on both sides).
+double StoredRate(const std::string& db, std::int64_t id) {
+  auto s = store::Store::Open(db);
+  store::EvaluationQuery q;
+  q.limit = 1000000;
+  const auto rows = s->Evaluations(id, q);
+  auto ts = [](const std::string& t) {
+    std::tm tm{};
+    double sec = 0;
+    sscanf(t.c_str(), "%d-%d-%dT%d:%d:%lfZ", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour, &tm.tm_min, &sec);
+    return tm.tm_mday * 86400.0 + tm.tm_hour * 3600.0 + tm.tm_min * 60.0 + sec;
+  };
+  const double span = ts(rows.back().created_at) - ts(rows.front().created_at);
+  return span > 0 ? static_cast<double>(rows.size() - 1) / span : 0.0;
+}
+
 double LocalRate(const fs::path& dir, const experiment::ExperimentConfig& c, int threads) {
   const std::string db = (dir / ("local-" + std::to_string(threads) + "-" + std::to_string(c.trial.duration_s) + ".sqlite")).string();
   const auto id = Submit(db, c);
   auto s = store::Store::Open(db);
   experiment::LocalEvaluator ev(sim::SimModel::LoadFile(sim::SimModel::DefaultUrdfPath()), threads, "local");
-  const double t0 = Now();
   experiment::RunExperiment(*s, id, ev);
-  return static_cast<double>(c.EvaluationsTotal()) / (Now() - t0);
+  return StoredRate(db, id);
 }
 
 double DistributedRate(const fs::path& dir, const experiment::ExperimentConfig& c, int workers) {
@@ -69,28 +85,31 @@ double DistributedRate(const fs::path& dir, const experiment::ExperimentConfig& 
     if (t0 == 0 && row->status == store::ExperimentStatus::kRunning) t0 = Now();
     return row->status == store::ExperimentStatus::kCompleted;
   }, 3600);
-  auto s = store::Store::Open(db);
-  // Rate from the first to the last stored evaluation (excludes the start-up poll).
-  store::EvaluationQuery q;
-  q.limit = 1000000;
-  const auto rows = s->Evaluations(id, q);
-  auto ts = [](const std::string& t) {
-    std::tm tm{};
-    double frac = 0;
-    sscanf(t.c_str(), "%d-%d-%dT%d:%d:%lfZ", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour, &tm.tm_min, &frac);
-    return tm.tm_hour * 3600.0 + tm.tm_min * 60.0 + frac;
-  };
-  const double span = ts(rows.back().created_at) - ts(rows.front().created_at);
-  double wall = 0;
-  for (const auto& r : rows) wall += r.wall_time_s;
   (void)t0;
-  return static_cast<double>(rows.size() - 1) / span;
+  return StoredRate(db, id);
 }
 
-void Percentiles(const std::string& name, std::vector<double> ms) {
+double Quantile(std::vector<double> ms, double q) {
   std::sort(ms.begin(), ms.end());
-  auto p = [&](double q) { return ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))]; };
-  std::printf("| %s | %.2f | %.2f | %.2f |\n", name.c_str(), p(0.5), p(0.99), ms.back());
+  return ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))];
+}
+
+// Runs `sql` (the statements a route runs, separated by ';') to completion on one connection.
+double TimeSql(sqlite3* h, const std::string& sql) {
+  const double t0 = Now();
+  const char* tail = sql.c_str();
+  while (tail && *tail) {
+    sqlite3_stmt* st = nullptr;
+    if (sqlite3_prepare_v2(h, tail, -1, &st, &tail) != SQLITE_OK) {
+      std::fprintf(stderr, "bad SQL: %s\n", sqlite3_errmsg(h));
+      return -1;
+    }
+    if (!st) break;
+    while (sqlite3_step(st) == SQLITE_ROW) {
+    }
+    sqlite3_finalize(st);
+  }
+  return 1000.0 * (Now() - t0);
 }
 
 }  // namespace
@@ -140,32 +159,63 @@ int main(int argc, char** argv) {
     }
     for (int g = 0; g < gateway_rows / 100; ++g)
       sqlite3_exec(h, ("INSERT INTO generations VALUES (" + std::to_string(id) + "," + std::to_string(g) + ",0.9,0.5,0.1,0.2,100,'2026-01-01')").c_str(), nullptr, nullptr, nullptr);
+    // Running, so that GET /experiments/1 computes the recent rate and the ETA: the heavy path.
+    sqlite3_exec(h, "UPDATE experiments SET status = 'running', started_at = '2026-01-01T00:00:00Z'", nullptr, nullptr, nullptr);
     sqlite3_exec(h, "COMMIT", nullptr, nullptr, nullptr);
     sqlite3_close(h);
   }
-  ServiceProcess gateway("evogait-gateway", {"--db", db, "--port", "18777", "--local-threads", "1"}, (dir / "gateway.log").string());
+  ServiceProcess gateway("evogait-gateway", {"--db", db, "--port", "18777"}, (dir / "gateway.log").string());
   httplib::Client cli("127.0.0.1", 18777);
   if (!WaitFor([&] { return static_cast<bool>(cli.Get("/api/v1/healthz")); }, 30)) {
     std::fprintf(stderr, "the gateway did not start; see %s\n", (dir / "gateway.log").string().c_str());
     return 1;
   }
-  std::printf("\n| GET endpoint (%d evaluations) | p50 ms | p99 ms | max ms |\n|---|---|---|---|\n", gateway_rows);
-  for (const std::string path : {"/api/v1/experiments/1", "/api/v1/experiments", "/api/v1/experiments/1/best",
-                                 "/api/v1/experiments/1/evaluations?sort=fitness&order=desc&limit=100",
-                                 "/api/v1/experiments/1/evaluations?generation=500&limit=100",
-                                 "/api/v1/experiments/1/generations", "/api/v1/workers", "/api/v1/healthz"}) {
-    std::vector<double> ms;
+  // Each route beside the SQL it runs, timed directly on one connection in the same run: the
+  // gap is the gateway's own cost (HTTP, JSON, the connection pool).
+  const std::string ev_cols =
+      "SELECT * FROM evaluations WHERE experiment_id = 1";
+  struct Route {
+    std::string path, sql;
+  };
+  const std::vector<Route> routes = {
+      {"/api/v1/experiments/1",
+       "SELECT * FROM experiments WHERE id = 1; "
+       "WITH recent AS (SELECT julianday(created_at) * 86400.0 AS t FROM evaluations WHERE experiment_id = 1 "
+       "ORDER BY id DESC LIMIT 2000) SELECT COUNT(*), MIN(t), MAX(t) FROM recent WHERE t >= (SELECT MAX(t) FROM recent) - 60"},
+      {"/api/v1/experiments", "SELECT * FROM experiments ORDER BY id DESC LIMIT 50; SELECT COUNT(*) FROM experiments"},
+      {"/api/v1/experiments/1/best", "SELECT * FROM experiments WHERE id = 1; " + ev_cols + " ORDER BY fitness DESC, id ASC LIMIT 1"},
+      {"/api/v1/experiments/1/evaluations?sort=fitness&order=desc&limit=100",
+       "SELECT * FROM experiments WHERE id = 1; " + ev_cols + " ORDER BY fitness DESC, id ASC LIMIT 100"},
+      {"/api/v1/experiments/1/evaluations?generation=500&limit=100",
+       "SELECT * FROM experiments WHERE id = 1; SELECT COUNT(*) FROM evaluations WHERE experiment_id = 1 AND generation = 500; " +
+           ev_cols + " AND generation = 500 ORDER BY id ASC LIMIT 100"},
+      {"/api/v1/experiments/1/generations", "SELECT * FROM experiments WHERE id = 1; SELECT * FROM generations WHERE experiment_id = 1 ORDER BY generation"},
+      {"/api/v1/workers", ""},
+      {"/api/v1/healthz", "PRAGMA user_version"},
+  };
+  sqlite3* h = nullptr;
+  sqlite3_open(db.c_str(), &h);
+  std::printf("\n| GET (%d evaluations) | p50 ms | p99 ms | its SQL alone: p50 ms | p99 ms |\n|---|---|---|---|---|\n", gateway_rows);
+  for (const auto& route : routes) {
+    std::vector<double> http_ms, sql_ms;
     for (int i = 0; i < requests; ++i) {
       const double t0 = Now();
-      auto r = cli.Get(path);
-      ms.push_back(1000.0 * (Now() - t0));
+      auto r = cli.Get(route.path);
+      http_ms.push_back(1000.0 * (Now() - t0));
       if (!r || r->status != 200) {
-        std::fprintf(stderr, "%s: %d\n", path.c_str(), r ? r->status : -1);
+        std::fprintf(stderr, "%s: %d\n", route.path.c_str(), r ? r->status : -1);
         break;
       }
+      if (!route.sql.empty()) sql_ms.push_back(TimeSql(h, route.sql));  // interleaved with the HTTP requests
     }
-    Percentiles(path, ms);
+    if (sql_ms.empty())
+      std::printf("| `%s` | %.2f | %.2f | – | – |\n", route.path.c_str() + 7, Quantile(http_ms, 0.5), Quantile(http_ms, 0.99));
+    else
+      std::printf("| `%s` | %.2f | %.2f | %.2f | %.2f |\n", route.path.c_str() + 7, Quantile(http_ms, 0.5),
+                  Quantile(http_ms, 0.99), Quantile(sql_ms, 0.5), Quantile(sql_ms, 0.99));
+    std::fflush(stdout);
   }
+  sqlite3_close(h);
   if (!std::getenv("EVOGAIT_BENCH_KEEP")) fs::remove_all(dir);
   return 0;
 }

@@ -3,6 +3,8 @@
 #include <httplib.h>
 
 #include <algorithm>
+#include <map>
+#include <mutex>
 #include <atomic>
 #include <chrono>
 #include <regex>
@@ -240,10 +242,28 @@ struct Gateway::Impl {
     const QueryParams q(req, {});
     const std::int64_t id = ParseId(args[0]);
     auto s = pool.Acquire();
-    RequireExperiment(*s, id);
+    const auto row = RequireExperiment(*s, id);
+    // Generation rows never change once written, so the serialized list is kept per
+    // experiment and rebuilt only when a generation was added.
+    {
+      std::lock_guard<std::mutex> lock(cache_mutex);
+      auto it = generations_cache.find(id);
+      if (it != generations_cache.end() && it->second.first == row.generations_done) {
+        res.status = 200;
+        res.set_content(it->second.second, kJson);
+        return;
+      }
+    }
     json items = json::array();
     for (const auto& g : s->Generations(id)) items.push_back(GenerationToJson(g));
-    SendJson(res, 200, {{"generations", items}});
+    const std::string body = Dump({{"generations", items}});
+    {
+      std::lock_guard<std::mutex> lock(cache_mutex);
+      if (generations_cache.size() > 64) generations_cache.clear();
+      generations_cache[id] = {static_cast<std::int64_t>(items.size()), body};
+    }
+    res.status = 200;
+    res.set_content(body, kJson);
   }
 
   void Evaluations(const httplib::Request& req, httplib::Response& res, const Args& args) {
@@ -270,8 +290,10 @@ struct Gateway::Impl {
     const bool csv = q.OneOf("format", {"json", "csv"}, accept_default) == "csv";
 
     auto s = pool.Acquire();
-    RequireExperiment(*s, id);
-    const auto total = s->CountEvaluations(id, query);
+    const auto experiment = RequireExperiment(*s, id);
+    // Unfiltered, the total is the experiment's stored counter: no COUNT(*) over its rows.
+    const bool filtered = query.generation || query.fell || query.min_fitness;
+    const auto total = filtered ? s->CountEvaluations(id, query) : experiment.evaluations_done;
     const auto rows = s->Evaluations(id, query);
     if (csv) {
       res.status = 200;
@@ -379,6 +401,8 @@ struct Gateway::Impl {
   StorePool pool;
   std::vector<Route> routes;
   gateway::Metrics metrics;
+  std::mutex cache_mutex;
+  std::map<std::int64_t, std::pair<std::int64_t, std::string>> generations_cache;  // id -> (count, body)
 
   httplib::Server server;
   std::thread thread;

@@ -12,6 +12,8 @@ using nlohmann::json;
 
 // Evaluations per second over the newest minute of stored evaluations.
 constexpr double kRateWindowS = 60.0;
+// ...of at most this many newest rows (a minute at 30 evaluations/s); a bounded read.
+constexpr int kRateMaxRows = 2000;
 
 json NullIfEmpty(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 
@@ -59,7 +61,7 @@ json ExperimentDetail(const store::Store& s, const store::ExperimentRow& r) {
   if (config.is_discarded()) config = nullptr;
   j["config"] = config;
   const double rate = r.status == store::ExperimentStatus::kRunning
-                          ? s.RecentEvaluationRate(r.id, kRateWindowS, 10000)
+                          ? s.RecentEvaluationRate(r.id, kRateWindowS, kRateMaxRows)
                           : 0.0;
   const long long remaining = std::max<long long>(0, r.evaluations_total - r.evaluations_done);
   json eta = nullptr;

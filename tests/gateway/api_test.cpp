@@ -1084,4 +1084,28 @@ TEST_F(GatewayTest, FieldNamesMatchTheGoldenFile) {
   EXPECT_EQ(actual.size(), expected.size());
 }
 
+// The generation list is served from a cache, which a new generation row invalidates.
+TEST_F(GatewayTest, GenerationsFollowNewRows) {
+  const auto id = Insert(SmallExperiment(), "running");
+  const std::string path = "/api/v1/experiments/" + std::to_string(id) + "/generations";
+  EXPECT_TRUE(Get(path).Json()["generations"].empty());
+  Db()->InsertGeneration({id, 0, 0.4, 0.3, 0.2, 0.05, 4, ""});
+  EXPECT_EQ(Get(path).Json()["generations"].size(), 1u);
+  EXPECT_EQ(Get(path).Json()["generations"].size(), 1u);
+  Db()->InsertGeneration({id, 1, 0.6, 0.3, 0.2, 0.05, 4, ""});
+  const json g = Get(path).Json()["generations"];
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_EQ(g[1]["best_fitness"], 0.6);
+}
+
+// The unfiltered total comes from the experiment's counter and equals the filtered count's sum.
+TEST_F(GatewayTest, EvaluationTotalsAgree) {
+  const auto id = Insert(SmallExperiment(), "running");
+  for (int i = 0; i < 6; ++i) Db()->InsertEvaluation(Row(id, i / 3, i % 3, 0.1 * i, i % 2 == 0));
+  const std::string base = "/api/v1/experiments/" + std::to_string(id) + "/evaluations";
+  EXPECT_EQ(Get(base).Json()["total"], 6);
+  EXPECT_EQ(Get(base + "?fell=true").Json()["total"].get<int>() + Get(base + "?fell=false").Json()["total"].get<int>(), 6);
+  EXPECT_EQ(Get(base + "?generation=1").Json()["total"], 3);
+}
+
 }  // namespace evogait::gateway

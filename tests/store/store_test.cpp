@@ -163,7 +163,13 @@ TEST(Store, EvaluationsAreStoredExactlyOnce) {
   EXPECT_EQ(gen[0].result.fitness, 0.25);
   EXPECT_EQ(gen[0].genes[3], 0.1 * 3 + 1.0 / 3.0);  // full double precision
   EXPECT_EQ(store->Best(id)->individual, 1);
+  // The counters kept by triggers agree with the rows: the ignored duplicate is not counted.
   EXPECT_EQ(*store->GetExperiment(id)->best_fitness, 0.5);
+  EXPECT_EQ(store->GetExperiment(id)->evaluations_done, QueryInt(path, "SELECT COUNT(*) FROM evaluations"));
+  EXPECT_EQ(store->GetExperiment(id)->generations_done, 0);
+  store->InsertGeneration({id, 0, 0.5, 0.4, 0.25, 0.1, 2, ""});
+  store->InsertGeneration({id, 0, 0.5, 0.4, 0.25, 0.1, 2, ""});
+  EXPECT_EQ(store->GetExperiment(id)->generations_done, 1);
 }
 
 // A foreign key protects evaluations from pointing at a missing experiment.

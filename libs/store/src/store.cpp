@@ -105,13 +105,13 @@ EvaluationRow ReadEvaluation(const Stmt& s) {
   return r;
 }
 
+// The counters (evaluations_done, generations_done, best_fitness) are kept by triggers
+// (migration 0006), so reading an experiment does not scan its evaluations.
 constexpr std::string_view kExperimentSelect =
     "SELECT e.id, e.name, e.algorithm, e.config, e.seed, e.status, COALESCE(e.error, ''), "
-    "e.evaluations_total, "
-    "(SELECT COUNT(*) FROM evaluations v WHERE v.experiment_id = e.id), "
-    "(SELECT MAX(fitness) FROM evaluations v WHERE v.experiment_id = e.id), "
-    "e.created_at, COALESCE(e.started_at, ''), COALESCE(e.finished_at, ''), "
-    "(SELECT COUNT(*) FROM generations g WHERE g.experiment_id = e.id) FROM experiments e ";
+    "e.evaluations_total, e.evaluations_done, e.best_fitness, "
+    "e.created_at, COALESCE(e.started_at, ''), COALESCE(e.finished_at, ''), e.generations_done "
+    "FROM experiments e ";
 
 ExperimentRow ReadExperiment(const Stmt& s) {
   ExperimentRow r;
