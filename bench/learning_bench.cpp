@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> algorithms = {"ga", "cmaes", "random"};
   std::string db_path = (std::filesystem::temp_directory_path() / ("evogait-learning-" + std::to_string(getpid()) + ".sqlite")).string();
   std::string fitness = "paper";
+  double frequency_hz = 0.0;  // 0: the frequency is searched (the table in docs/benchmarks.md)
+  double mutation_rate = 0.1;
   app.add_option("--budgets", budgets)->delimiter(',');
   app.add_option("--seeds", seeds);
   app.add_option("--threads", threads);
@@ -32,6 +34,8 @@ int main(int argc, char** argv) {
   app.add_option("--algorithms", algorithms)->delimiter(',');
   app.add_option("--db", db_path);
   app.add_option("--fitness", fitness);
+  app.add_option("--frequency-hz", frequency_hz, "fix the frequency (0: search it)");
+  app.add_option("--mutation-rate", mutation_rate, "GA mutation rate");
   CLI11_PARSE(app, argc, argv);
   const int max_budget = *std::max_element(budgets.begin(), budgets.end());
 
@@ -53,6 +57,10 @@ int main(int argc, char** argv) {
       c.seed = static_cast<std::uint64_t>(seed);
       c.initial = "stance";
       c.trial.fitness.preset = sim::FitnessPresetFromString(fitness, "--fitness");
+      // Every setting explicit, so that the figures do not move with the experiment defaults.
+      c.fixed_genes.clear();
+      if (frequency_hz > 0) c.fixed_genes["frequency_hz"] = frequency_hz;
+      c.ga.mutation_rate = mutation_rate;
       const auto id = store->CreateExperiment(c.name, c.algorithm, experiment::ToJson(c).dump(), seed,
                                               experiment::PlannedEvaluations(c));
       const auto start = std::chrono::steady_clock::now();

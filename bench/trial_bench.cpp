@@ -1,6 +1,13 @@
 // Trial throughput: physics steps per second and real-time factor (simulated seconds per wall
-// second) of whole trials, one trial per iteration, on one thread and on several at once.
-// Run: build/bin/trial_bench [--benchmark_filter=...]. Figures go in docs/benchmarks.md.
+// second) of whole trials, one trial per iteration, on one thread and on several at once, and
+// two references measured in the same run, so that a figure reads as a ratio whatever the
+// machine's speed:
+//   BM_BareStanding     Bullet stepping the same model, the servos holding the neutral posture:
+//                       no CPG, no indicators (the machine's speed on this model);
+//   BM_ControllerOnly   the walking trial's exact step and target schedule with no indicators,
+//                       no fall check and no sole sampling (the trial loop's own overhead is the
+//                       gap to BM_WalkingTrial at the same step).
+// Run: build/bin/trial_bench [--benchmark_filter=...]; scripts/bench.sh renders the tables.
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -10,6 +17,8 @@
 
 #include "evogait/common/json_fields.h"
 #include "evogait/gait/genome.h"
+#include "evogait/gait/cpg.h"
+#include "evogait/sim/physics_world.h"
 #include "evogait/sim/trial.h"
 
 namespace {
@@ -50,6 +59,47 @@ void BM_WalkingTrial(benchmark::State& state) {
   RunTrials(state, "walking.json", o);
 }
 BENCHMARK(BM_WalkingTrial)->ArgNames({"step_ms", "iterations"})->Args({2, 10})->Args({1, 10})->Args({2, 5})->Args({2, 20})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// 5500 steps: the length of a default trial (1 s settle + 10 s gait at 2 ms).
+constexpr long long kTrialSteps = 5500;
+
+void BM_BareStanding(benchmark::State& state) {
+  const TrialOptions o;
+  double steps = 0.0;
+  for (auto _ : state) {
+    evogait::sim::PhysicsWorld world(Nao(), o.physics, o.servo);
+    world.Place(evogait::gait::NeutralPosture());
+    for (long long i = 0; i < kTrialSteps; ++i) world.Step();
+    steps += static_cast<double>(kTrialSteps);
+    benchmark::DoNotOptimize(world.time_s());
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] =
+      benchmark::Counter(steps * o.physics.time_step_s, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BareStanding)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ControllerOnly(benchmark::State& state) {
+  const TrialOptions o;
+  const auto pattern = evogait::gait::MakePattern(Genome("walking.json"));
+  const long long per_tick = 5;  // 100 Hz control at a 2 ms step
+  double steps = 0.0;
+  for (auto _ : state) {
+    evogait::sim::PhysicsWorld world(Nao(), o.physics, o.servo);
+    world.Place(evogait::gait::NeutralPosture());
+    for (long long i = 0; i < 500; ++i) world.Step();  // settle
+    for (long long k = 0; k < 1000; ++k) {
+      world.SetTargets(evogait::gait::BlendedTargets(pattern, static_cast<double>(k) * 0.01, o.blend_s));
+      for (long long i = 0; i < per_tick; ++i) world.Step();
+    }
+    steps += static_cast<double>(kTrialSteps);
+    benchmark::DoNotOptimize(world.time_s());
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] =
+      benchmark::Counter(steps * o.physics.time_step_s, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ControllerOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StandingTrial(benchmark::State& state) { RunTrials(state, "standing.json", TrialOptions{}); }
 BENCHMARK(BM_StandingTrial)->Unit(benchmark::kMillisecond)->UseRealTime();

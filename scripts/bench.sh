@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Regenerates the tables of docs/benchmarks.md from commands in this repository, and prints
+# the machine it ran on. Every table is rewritten in place between its markers
+# (<!-- BEGIN bench:NAME --> ... <!-- END bench:NAME -->), with the machine, date and commit.
+#   scripts/bench.sh                 trial throughput, system throughput, gateway latency (~5 min)
+#   scripts/bench.sh --learning      also the learning table (~30 min on 2 cores)
+#   scripts/bench.sh --robustness    also the validation table (~5 min)
+#   scripts/bench.sh --all           everything
+# Figures are ratios against a reference measured in the same run wherever a speed is given:
+# machines here differ by 2.5x or more.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+EVOGAIT_PACKAGES+=(python3)
+
+learning=0 robustness=0
+for a in "$@"; do
+  case "$a" in
+    --learning) learning=1 ;;
+    --robustness) robustness=1 ;;
+    --all) learning=1 robustness=1 ;;
+    *) echo "usage: scripts/bench.sh [--learning] [--robustness] [--all]" >&2; exit 2 ;;
+  esac
+done
+
+ensure_packages
+build_project
+
+bin="$EVOGAIT_BUILD/bin"
+out="$(mktemp -d /tmp/evogait-bench-XXXXXX)"
+export FASTRTPS_DEFAULT_PROFILES_FILE="$EVOGAIT_ROOT/config/dds/loopback.xml"
+export EVOGAIT_DDS_DOMAIN="${EVOGAIT_DDS_DOMAIN:-$((RANDOM % 100 + 100))}"
+
+machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(date -u +%Y-%m-%d), commit $(git -C "$EVOGAIT_ROOT" rev-parse --short HEAD)$(git -C "$EVOGAIT_ROOT" diff --quiet || echo '+changes')"
+log "machine: $machine"
+echo "$machine" > "$out/machine.txt"
+
+log "trial throughput (trial_bench, 3 repetitions)"
+"$bin/trial_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+  --benchmark_format=json --benchmark_min_time=1 > "$out/trial.json"
+
+log "whole system and gateway latency (system_bench)"
+"$bin/system_bench" --evaluations 200 --gateway-rows 100000 --requests 300 > "$out/system.md"
+
+if [ "$learning" = 1 ]; then
+  log "learning (learning_bench --budgets 500,2000 --seeds 3)"
+  "$bin/learning_bench" --budgets 500,2000 --seeds 3 > "$out/learning.md" 2>"$out/learning.log"
+fi
+
+if [ "$robustness" = 1 ]; then
+  log "robustness (evogait-sim validate --conditions 50 --seed 1000)"
+  for g in fast-shuffle robust walking; do
+    "$bin/evogait-sim" validate --genome "$EVOGAIT_ROOT/config/genomes/$g.json" --conditions 50 --seed 1000 > "$out/validate-$g.json"
+  done
+fi
+
+python3 "$EVOGAIT_ROOT/scripts/bench_tables.py" "$out" "$EVOGAIT_ROOT/docs/benchmarks.md"
+log "tables rewritten in docs/benchmarks.md (raw output in $out)"
