@@ -43,6 +43,7 @@ COPY models/ models/
 COPY config/ config/
 COPY libs/ libs/
 COPY services/ services/
+COPY tools/ tools/
 # BUILD_JOBS: parallel compile jobs (default: every core).
 ARG BUILD_JOBS=
 RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DEVOGAIT_BUILD_TESTS=OFF -DEVOGAIT_BUILD_BENCH=OFF \
