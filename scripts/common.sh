@@ -32,6 +32,6 @@ build_project() {
   jobs="$(nproc 2>/dev/null || echo 2)"
   log "configuring in $EVOGAIT_BUILD"
   cmake -S "$EVOGAIT_ROOT" -B "$EVOGAIT_BUILD" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-  log "building (binaries go to $EVOGAIT_ROOT/build/bin)"
+  log "building (binaries go to $EVOGAIT_BUILD/bin)"
   cmake --build "$EVOGAIT_BUILD" -j "$jobs"
 }

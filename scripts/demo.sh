@@ -11,7 +11,7 @@ build_project
 
 out="${EVOGAIT_DEMO_DIR:-$EVOGAIT_ROOT/demo-output}"
 mkdir -p "$out"
-bin="$EVOGAIT_ROOT/build/bin"
+bin="$EVOGAIT_BUILD/bin"
 db="$out/results.sqlite"
 port="${EVOGAIT_PORT:-8080}"
 while (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; do port=$((port + 1)); done
@@ -57,6 +57,8 @@ best_id=$(jq -r .id <<<"$best")
 "$bin/evogait-sim" evaluate --db "$db" --evaluation "$best_id" --record "$out/best-trajectory.json" >/dev/null
 
 log "results"
+jq -r 'if .indicators.fell then "the best gait falls after \(.indicators.fall_time_s) s (fitness \(.fitness))"
+       else "the best gait walks at \(.indicators.speed_mps * 1000 | round / 1000) m/s for \(.indicators.gait_time_s) s without falling (lateral deviation \(.indicators.lateral_deviation_m * 1000 | round / 1000) m, foot slip \(.indicators.foot_slip_mps * 1000 | round / 1000) m/s)" end' <<<"$best"
 cat <<MSG
 best gait:   $(jq -c '{fitness, speed_mps: .indicators.speed_mps, fell: .indicators.fell, lateral_deviation_m: .indicators.lateral_deviation_m}' <<<"$best")
 database:    $db   (sqlite3 -header -column "$db" 'SELECT * FROM generations')

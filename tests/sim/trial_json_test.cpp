@@ -2,22 +2,62 @@
 
 #include <gtest/gtest.h>
 
+#include "evogait/common/error.h"
+
 namespace evogait::sim {
 
 // The result JSON carries every indicator the CLI promises, at full precision.
 TEST(TrialJson, ResultHasEveryIndicator) {
   TrialResult r;
   r.indicators.distance_m = 1.0 / 3.0;
+  r.indicators.speed_mps = 0.125;
+  r.indicators.lateral_deviation_m = 0.0625;
+  r.indicators.accumulated_deviation_m = 0.03125;
   r.indicators.fell = true;
   r.indicators.fall_time_s = 2.5;
+  r.indicators.gait_time_s = 2.5;
+  r.indicators.max_tilt_deg = 51.5;
+  r.indicators.min_torso_height_m = 0.19;
+  r.indicators.foot_slip_mps = 0.0078125;
+  r.indicators.flight_share = 0.25;
   r.fitness = 0.0;
   r.sim_time_s = 3.5;
+  r.physics_steps = 1750;
   const auto j = ToJson(r);
-  for (const char* key : {"distance_m", "speed_mps", "lateral_deviation_m", "accumulated_deviation_m",
-                          "fell", "fall_time_s", "sim_time_s", "fitness"})
-    EXPECT_TRUE(j.contains(key)) << key;
+  // All fourteen indicators by name, with the values set above, and nothing else.
+  EXPECT_EQ(j.size(), 14u) << j.dump();
   EXPECT_EQ(j["distance_m"].get<double>(), 1.0 / 3.0);
+  EXPECT_EQ(j["speed_mps"].get<double>(), 0.125);
+  EXPECT_EQ(j["lateral_deviation_m"].get<double>(), 0.0625);
+  EXPECT_EQ(j["accumulated_deviation_m"].get<double>(), 0.03125);
   EXPECT_TRUE(j["fell"].get<bool>());
+  EXPECT_EQ(j["fall_time_s"].get<double>(), 2.5);
+  EXPECT_EQ(j["gait_time_s"].get<double>(), 2.5);
+  EXPECT_EQ(j["sim_time_s"].get<double>(), 3.5);
+  EXPECT_EQ(j["max_tilt_deg"].get<double>(), 51.5);
+  EXPECT_EQ(j["min_torso_height_m"].get<double>(), 0.19);
+  EXPECT_EQ(j["physics_steps"].get<long long>(), 1750);
+  EXPECT_EQ(j["foot_slip_mps"].get<double>(), 0.0078125);
+  EXPECT_EQ(j["flight_share"].get<double>(), 0.25);
+  EXPECT_EQ(j["fitness"].get<double>(), 0.0);
+}
+
+// Reading back: every indicator is required, of the right type, and unknown keys are refused.
+TEST(TrialJson, ResultFromJsonIsStrict) {
+  TrialResult r;
+  r.indicators.distance_m = 0.5;
+  r.physics_steps = 10;
+  auto j = ToJson(r);
+  EXPECT_EQ(TrialResultFromJson(j, "r").indicators.distance_m, 0.5);
+  auto missing = j;
+  missing.erase("flight_share");
+  EXPECT_THROW(TrialResultFromJson(missing, "r"), Error);
+  auto extra = j;
+  extra["toe_deg"] = 1;
+  EXPECT_THROW(TrialResultFromJson(extra, "r"), Error);
+  auto wrong = j;
+  wrong["fell"] = 1;
+  EXPECT_THROW(TrialResultFromJson(wrong, "r"), Error);
 }
 
 // The trajectory JSON names the joints and keeps one entry per frame.
