@@ -16,7 +16,8 @@ inline constexpr const char* kCsv = "text/csv";
 // A response with a status other than 200 and an error message, thrown by the handlers.
 class HttpError : public std::runtime_error {
  public:
-  HttpError(int status, const std::string& message) : std::runtime_error(message), status_(status) {}
+  HttpError(int status, const std::string& message)
+      : std::runtime_error(message), status_(status) {}
   int status() const { return status_; }
 
  private:

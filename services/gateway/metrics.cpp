@@ -26,7 +26,8 @@ Metrics::Metrics() : registry_(std::make_shared<prometheus::Registry>()) {
                        .Name("evogait_http_requests_total")
                        .Help("HTTP requests answered, by method, route and status code.")
                        .Register(r);
-  auto& database_up = gauge("evogait_database_up", "Whether the experiment database answered this scrape.");
+  auto& database_up =
+      gauge("evogait_database_up", "Whether the experiment database answered this scrape.");
   auto& experiments = prometheus::BuildGauge()
                           .Name("evogait_experiments")
                           .Help("Experiments in the database, by status.")
@@ -35,14 +36,16 @@ Metrics::Metrics() : registry_(std::make_shared<prometheus::Registry>()) {
   auto& workers = gauge("evogait_workers", "Live simulator workers.");
   auto& capacity = gauge("evogait_worker_capacity", "Trials the live workers can run at once.");
   auto& busy = gauge("evogait_worker_busy", "Trials running on the live workers now.");
-  families_.reset(new Families{requests, database_up, experiments, evaluations, workers, capacity, busy});
+  families_.reset(
+      new Families{requests, database_up, experiments, evaluations, workers, capacity, busy});
 }
 
 Metrics::~Metrics() = default;
 
 void Metrics::CountRequest(const std::string& method, const std::string& route, int status) {
   std::lock_guard<std::mutex> lock(mutex_);
-  families_->requests.Add({{"method", method}, {"route", route}, {"code", std::to_string(status)}}).Increment();
+  families_->requests.Add({{"method", method}, {"route", route}, {"code", std::to_string(status)}})
+      .Increment();
 }
 
 std::string Metrics::Scrape(const store::Store* store, const std::vector<WorkerInfo>& workers) {

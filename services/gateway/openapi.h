@@ -10,7 +10,7 @@
 
 namespace evogait::gateway {
 
-std::string_view OpenApiTemplate();         // the embedded file as it is
-const nlohmann::json& OpenApiDocument();    // with the derived parts, built once
+std::string_view OpenApiTemplate();       // the embedded file as it is
+const nlohmann::json& OpenApiDocument();  // with the derived parts, built once
 
 }  // namespace evogait::gateway

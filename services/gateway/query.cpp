@@ -11,7 +11,8 @@ namespace evogait::gateway {
 
 using nlohmann::json;
 
-QueryParams::QueryParams(const httplib::Request& req, std::initializer_list<std::string_view> allowed) {
+QueryParams::QueryParams(const httplib::Request& req,
+                         std::initializer_list<std::string_view> allowed) {
   for (const auto& [key, value] : req.params) {
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
       throw HttpError(400, key + ": unknown query parameter");
@@ -30,7 +31,8 @@ int QueryParams::Int(const std::string& key, int fallback, int lo, int hi) const
   if (!s) return fallback;
   auto v = ParseInt(*s);
   if (!v || *v < lo || *v > hi)
-    throw HttpError(400, key + ": must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    throw HttpError(400, key + ": must be an integer in [" + std::to_string(lo) + ", " +
+                             std::to_string(hi) + "]");
   return static_cast<int>(*v);
 }
 

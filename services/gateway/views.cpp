@@ -15,9 +15,13 @@ constexpr double kRateWindowS = 60.0;
 // ...of at most this many newest rows (a minute at 30 evaluations/s); a bounded read.
 constexpr int kRateMaxRows = 2000;
 
-json NullIfEmpty(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
+json NullIfEmpty(const std::string& s) {
+  return s.empty() ? json(nullptr) : json(s);
+}
 
-json OptionalNumber(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json OptionalNumber(const std::optional<double>& v) {
+  return v ? json(*v) : json(nullptr);
+}
 
 std::string CsvNumber(double v) {
   char buf[40];
@@ -70,7 +74,8 @@ json ExperimentDetail(const store::Store& s, const store::ExperimentRow& r) {
   else if (r.status == store::ExperimentStatus::kRunning && rate > 0)
     eta = static_cast<double>(remaining) / rate;
   json generations = nullptr;
-  if (config.is_object() && config.contains("generations") && config["generations"].is_number_integer())
+  if (config.is_object() && config.contains("generations") &&
+      config["generations"].is_number_integer())
     generations = config["generations"];
   j["progress"] = {{"evaluations_done", r.evaluations_done},
                    {"evaluations_total", r.evaluations_total},
@@ -83,7 +88,7 @@ json ExperimentDetail(const store::Store& s, const store::ExperimentRow& r) {
 }
 
 json GenerationToJson(const store::GenerationRow& g) {
-  return {{"generation", g.generation},   {"best_fitness", g.best_fitness},
+  return {{"generation", g.generation},     {"best_fitness", g.best_fitness},
           {"mean_fitness", g.mean_fitness}, {"worst_fitness", g.worst_fitness},
           {"diversity", g.diversity},       {"evaluations", g.evaluations},
           {"finished_at", g.finished_at}};
@@ -120,7 +125,8 @@ std::string EvaluationsCsv(const std::vector<store::EvaluationRow>& rows) {
     for (double g : r.genes) field(CsvNumber(g));
     for (const auto& spec : sim::kIndicators) {
       const double v = spec.get(r.result);
-      field(spec.kind == sim::IndicatorKind::kReal ? CsvNumber(v) : std::to_string(static_cast<long long>(v)));
+      field(spec.kind == sim::IndicatorKind::kReal ? CsvNumber(v)
+                                                   : std::to_string(static_cast<long long>(v)));
     }
     field(CsvNumber(r.wall_time_s));
     field(CsvText(r.worker));

@@ -79,6 +79,8 @@ TEST(ThreadPool, ReportsLoadAndDropsQueuedTasksOnDestruction) {
 }
 
 // A pool asked for no threads still has one.
-TEST(ThreadPool, AtLeastOneThread) { EXPECT_EQ(ThreadPool(0).threads(), 1); }
+TEST(ThreadPool, AtLeastOneThread) {
+  EXPECT_EQ(ThreadPool(0).threads(), 1);
+}
 
 }  // namespace evogait

@@ -9,7 +9,9 @@
 namespace evogait::evolution {
 namespace {
 
-TaskKey T(std::int64_t e, int i) { return {e, 0, i}; }
+TaskKey T(std::int64_t e, int i) {
+  return {e, 0, i};
+}
 
 std::map<std::string, int> PerWorker(const std::vector<Assignment>& a) {
   std::map<std::string, int> n;
@@ -140,7 +142,8 @@ TEST(Dispatcher, ExperimentsShareWorkersFairly) {
     ASSERT_TRUE(d.Complete(a[0].request_id));
   }
   for (std::size_t k = 0; k + 3 <= order.size(); k += 3)
-    EXPECT_EQ((std::set<std::int64_t>{order[k], order[k + 1], order[k + 2]}), (std::set<std::int64_t>{1, 2, 3}))
+    EXPECT_EQ((std::set<std::int64_t>{order[k], order[k + 1], order[k + 2]}),
+              (std::set<std::int64_t>{1, 2, 3}))
         << "window " << k;
 }
 

@@ -33,7 +33,8 @@ using evogait::HttpStatus;
 
 // This process on the same loopback profile and private domain as the services it starts.
 void JoinTestDomain() {
-  setenv("FASTRTPS_DEFAULT_PROFILES_FILE", (std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/config/dds/loopback.xml").c_str(), 1);
+  setenv("FASTRTPS_DEFAULT_PROFILES_FILE",
+         (std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/config/dds/loopback.xml").c_str(), 1);
   setenv("EVOGAIT_DDS_DOMAIN", std::to_string(TestDomain()).c_str(), 1);
 }
 
@@ -43,13 +44,14 @@ class Client {
   Client()
       : participant_("evogait-test-client"),
         requests_(participant_, dds::topics::kEvaluationRequest, dds::QosClass::kReliable) {
-    results_ = std::make_unique<dds::Reader<msg::EvaluationResult, msg::EvaluationResultPubSubType>>(
-        participant_, dds::topics::kEvaluationResult, dds::QosClass::kReliable,
-        [this](const msg::EvaluationResult& r, const eprosima::fastdds::dds::SampleInfo&) {
-          std::lock_guard<std::mutex> lock(mutex_);
-          results_by_id_[r.request_id()].push_back(r);
-          cv_.notify_all();
-        });
+    results_ =
+        std::make_unique<dds::Reader<msg::EvaluationResult, msg::EvaluationResultPubSubType>>(
+            participant_, dds::topics::kEvaluationResult, dds::QosClass::kReliable,
+            [this](const msg::EvaluationResult& r, const eprosima::fastdds::dds::SampleInfo&) {
+              std::lock_guard<std::mutex> lock(mutex_);
+              results_by_id_[r.request_id()].push_back(r);
+              cv_.notify_all();
+            });
     status_ = std::make_unique<dds::Reader<msg::WorkerStatus, msg::WorkerStatusPubSubType>>(
         participant_, dds::topics::kWorkerStatus, dds::QosClass::kState,
         [this](const msg::WorkerStatus& s, const eprosima::fastdds::dds::SampleInfo&) {
@@ -65,14 +67,17 @@ class Client {
 
   bool WaitForWorker(const std::string& id, double timeout_s) {
     std::unique_lock<std::mutex> lock(mutex_);
-    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return workers_.count(id) > 0; }) &&
-           WaitMatched(timeout_s);
+    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] {
+      return workers_.count(id) > 0;
+    }) && WaitMatched(timeout_s);
   }
   bool WaitMatched(double timeout_s) {
-    return WaitFor([&] { return requests_.MatchedReaders() > 0 && results_->MatchedWriters() > 0; }, timeout_s);
+    return WaitFor([&] { return requests_.MatchedReaders() > 0 && results_->MatchedWriters() > 0; },
+                   timeout_s);
   }
 
-  msg::EvaluationRequest Request(const std::string& request_id, const std::string& worker, double duration_s = 0.5) {
+  msg::EvaluationRequest Request(const std::string& request_id, const std::string& worker,
+                                 double duration_s = 0.5) {
     msg::EvaluationRequest r;
     r.request_id(request_id);
     r.worker_id(worker);
@@ -87,9 +92,11 @@ class Client {
   }
   void Send(const msg::EvaluationRequest& r) { ASSERT_TRUE(requests_.Write(r)); }
   // Waits until `n` results for `request_id` arrived (or the timeout); returns them all.
-  std::vector<msg::EvaluationResult> Results(const std::string& request_id, std::size_t n, double timeout_s) {
+  std::vector<msg::EvaluationResult> Results(const std::string& request_id, std::size_t n,
+                                             double timeout_s) {
     std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return results_by_id_[request_id].size() >= n; });
+    cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                 [&] { return results_by_id_[request_id].size() >= n; });
     return results_by_id_[request_id];
   }
 
@@ -108,8 +115,9 @@ class DdsFailures : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { JoinTestDomain(); }
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("evogait-ddsfail-" + std::to_string(getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("evogait-ddsfail-" + std::to_string(getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     db_ = (dir_ / "results.sqlite").string();
@@ -151,7 +159,8 @@ TEST_F(DdsFailures, WorkerRefusesABadGenomeWithItsCode) {
 
 // A request of another protocol version is refused with ERROR_UNSUPPORTED_VERSION.
 TEST_F(DdsFailures, ProtocolMismatchIsRefused) {
-  ServiceProcess worker("evogait-simulator", {"--threads", "1", "--id", "versioned"}, Log("worker"));
+  ServiceProcess worker("evogait-simulator", {"--threads", "1", "--id", "versioned"},
+                        Log("worker"));
   Client client;
   ASSERT_TRUE(client.WaitForWorker("versioned", 30));
   auto old = client.Request("old-client", "versioned");
@@ -181,9 +190,11 @@ TEST_F(DdsFailures, ReusedRequestIdGetsEveryResult) {
   for (const auto& r : all) {
     EXPECT_TRUE(r.ok()) << r.error();
     // Deterministic: every answer carries the same indicators.
-    EXPECT_EQ(dds::ResultFromMsg(r).indicators.distance_m, dds::ResultFromMsg(all[0]).indicators.distance_m);
+    EXPECT_EQ(dds::ResultFromMsg(r).indicators.distance_m,
+              dds::ResultFromMsg(all[0]).indicators.distance_m);
   }
-  EXPECT_EQ(ReadAll(Log("worker")).find("could not publish"), std::string::npos) << ReadAll(Log("worker"));
+  EXPECT_EQ(ReadAll(Log("worker")).find("could not publish"), std::string::npos)
+      << ReadAll(Log("worker"));
 }
 
 // A worker that refuses every trial: the evolution service marks the experiment failed with the
@@ -202,9 +213,10 @@ TEST_F(DdsFailures, ExperimentFailsWithTheWorkersRefusal) {
   }
   // The refusing worker: this test process, announcing itself and answering ok = false.
   dds::Participant p("evogait-test-refusing-worker");
-  dds::Writer<msg::WorkerStatus, msg::WorkerStatusPubSubType> status(p, dds::topics::kWorkerStatus, dds::QosClass::kState);
-  dds::Writer<msg::EvaluationResult, msg::EvaluationResultPubSubType> results(p, dds::topics::kEvaluationResult,
-                                                                            dds::QosClass::kReliable);
+  dds::Writer<msg::WorkerStatus, msg::WorkerStatusPubSubType> status(p, dds::topics::kWorkerStatus,
+                                                                     dds::QosClass::kState);
+  dds::Writer<msg::EvaluationResult, msg::EvaluationResultPubSubType> results(
+      p, dds::topics::kEvaluationResult, dds::QosClass::kReliable);
   std::mutex mutex;
   std::vector<msg::EvaluationRequest> pending;
   dds::Reader<msg::EvaluationRequest, msg::EvaluationRequestPubSubType> requests(
@@ -242,7 +254,9 @@ TEST_F(DdsFailures, ExperimentFailsWithTheWorkersRefusal) {
       60);
   ASSERT_TRUE(failed) << store::ToString(status_of());
   const auto row = store::Store::Open(db_)->GetExperiment(id);
-  EXPECT_NE(row->error.find("this worker refuses everything"), std::string::npos) << row->error << "\n" << ReadAll(Log("evolution"));
+  EXPECT_NE(row->error.find("this worker refuses everything"), std::string::npos)
+      << row->error << "\n"
+      << ReadAll(Log("evolution"));
   EXPECT_NE(row->error.find("no-thanks"), std::string::npos) << row->error;
   EXPECT_EQ(row->evaluations_done, 0);
 }
@@ -251,14 +265,16 @@ TEST_F(DdsFailures, ExperimentFailsWithTheWorkersRefusal) {
 // stops it, stores nothing more, and never marks it completed.
 TEST_F(DdsFailures, CancellingARunningExperimentThroughTheServices) {
   ServiceProcess evolution("evogait-evolution", {"--db", db_, "--poll", "0.2"}, Log("evolution"));
-  ServiceProcess worker("evogait-simulator", {"--threads", "1", "--id", "canceller"}, Log("worker"));
+  ServiceProcess worker("evogait-simulator", {"--threads", "1", "--id", "canceller"},
+                        Log("worker"));
   ServiceProcess gateway("evogait-gateway", {"--db", db_, "--port", "0"}, Log("gateway"));
   int port = 0;
   ASSERT_TRUE(WaitFor(
       [&] {
         std::smatch m;
         const std::string log = ReadAll(Log("gateway"));
-        if (!std::regex_search(log, m, std::regex("listening on http://127\\.0\\.0\\.1:([0-9]+)"))) return false;
+        if (!std::regex_search(log, m, std::regex("listening on http://127\\.0\\.0\\.1:([0-9]+)")))
+          return false;
         port = std::stoi(m[1]);
         return true;
       },
@@ -274,15 +290,19 @@ TEST_F(DdsFailures, CancellingARunningExperimentThroughTheServices) {
   ASSERT_EQ(submitted->status, 201) << submitted->body;
   const auto id = nlohmann::json::parse(submitted->body)["id"].get<std::int64_t>();
   auto row = [&] { return *store::Store::Open(db_)->GetExperiment(id); };
-  ASSERT_TRUE(WaitFor([&] { return row().evaluations_done >= 2; }, 120)) << store::ToString(row().status);
+  ASSERT_TRUE(WaitFor([&] { return row().evaluations_done >= 2; }, 120))
+      << store::ToString(row().status);
   const auto cancel = http.Post("/api/v1/experiments/" + std::to_string(id) + "/cancel");
   ASSERT_TRUE(cancel);
   ASSERT_EQ(cancel->status, 200) << cancel->body;
   EXPECT_EQ(nlohmann::json::parse(cancel->body)["status"], "cancelled");
   // The evolution service notices, stops the run and logs it.
-  ASSERT_TRUE(WaitFor([&] { return ReadAll(Log("evolution")).find("experiment " + std::to_string(id) + " cancelled") !=
-                                   std::string::npos; },
-                      30))
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        return ReadAll(Log("evolution")).find("experiment " + std::to_string(id) + " cancelled") !=
+               std::string::npos;
+      },
+      30))
       << ReadAll(Log("evolution"));
   const long long stored = row().evaluations_done;
   std::this_thread::sleep_for(std::chrono::seconds(2));

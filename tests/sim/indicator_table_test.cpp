@@ -21,10 +21,20 @@ namespace {
 
 // The indicators the README and the API documentation promise, written out here on purpose:
 // the table must hold at least these.
-const std::set<std::string> kPromised = {
-    "distance_m",    "speed_mps",     "lateral_deviation_m", "accumulated_deviation_m", "fell",
-    "fall_time_s",   "gait_time_s",   "sim_time_s",          "max_tilt_deg",            "min_torso_height_m",
-    "physics_steps", "foot_slip_mps", "flight_share",        "fitness"};
+const std::set<std::string> kPromised = {"distance_m",
+                                         "speed_mps",
+                                         "lateral_deviation_m",
+                                         "accumulated_deviation_m",
+                                         "fell",
+                                         "fall_time_s",
+                                         "gait_time_s",
+                                         "sim_time_s",
+                                         "max_tilt_deg",
+                                         "min_torso_height_m",
+                                         "physics_steps",
+                                         "foot_slip_mps",
+                                         "flight_share",
+                                         "fitness"};
 
 std::set<std::string> TableNames() {
   std::set<std::string> names;
@@ -36,7 +46,8 @@ std::set<std::string> TableNames() {
 TrialResult Distinct() {
   TrialResult r;
   double v = 0.5;
-  for (const auto& spec : kIndicators) spec.set(r, spec.kind == IndicatorKind::kFlag ? 1.0 : (v += 1.0));
+  for (const auto& spec : kIndicators)
+    spec.set(r, spec.kind == IndicatorKind::kFlag ? 1.0 : (v += 1.0));
   return r;
 }
 
@@ -95,7 +106,9 @@ TEST(IndicatorTable, JsonHasEveryIndicator) {
 
 // The database has a column for every indicator (read from SQLite's own schema).
 TEST(IndicatorTable, DatabaseHasEveryIndicator) {
-  const auto path = (std::filesystem::temp_directory_path() / ("evogait-ind-" + std::to_string(getpid()) + ".sqlite")).string();
+  const auto path = (std::filesystem::temp_directory_path() /
+                     ("evogait-ind-" + std::to_string(getpid()) + ".sqlite"))
+                        .string();
   std::filesystem::remove(path);
   store::Store::Open(path);
   sqlite3* db = nullptr;
@@ -103,7 +116,8 @@ TEST(IndicatorTable, DatabaseHasEveryIndicator) {
   sqlite3_stmt* s = nullptr;
   sqlite3_prepare_v2(db, "SELECT name FROM pragma_table_info('evaluations')", -1, &s, nullptr);
   std::set<std::string> columns;
-  while (sqlite3_step(s) == SQLITE_ROW) columns.insert(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
+  while (sqlite3_step(s) == SQLITE_ROW)
+    columns.insert(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
   sqlite3_finalize(s);
   sqlite3_close(db);
   std::filesystem::remove(path);

@@ -11,7 +11,8 @@
 
 namespace evogait::experiment {
 
-EvaluationOutcome RunJob(const sim::SimModel& model, const EvaluationJob& job, const std::string& worker) {
+EvaluationOutcome RunJob(const sim::SimModel& model, const EvaluationJob& job,
+                         const std::string& worker) {
   EvaluationOutcome out;
   out.worker = worker;
   const auto start = std::chrono::steady_clock::now();
@@ -22,13 +23,17 @@ EvaluationOutcome RunJob(const sim::SimModel& model, const EvaluationJob& job, c
   return out;
 }
 
-LocalEvaluator::LocalEvaluator(std::shared_ptr<const sim::SimModel> model, int threads, std::string worker_name)
-    : model_(std::move(model)), worker_(std::move(worker_name)), pool_(std::make_unique<ThreadPool>(threads)) {}
+LocalEvaluator::LocalEvaluator(std::shared_ptr<const sim::SimModel> model, int threads,
+                               std::string worker_name)
+    : model_(std::move(model)),
+      worker_(std::move(worker_name)),
+      pool_(std::make_unique<ThreadPool>(threads)) {}
 
 LocalEvaluator::~LocalEvaluator() = default;
 
-void LocalEvaluator::Evaluate(const std::vector<EvaluationJob>& jobs,
-                              const std::function<void(std::size_t, const EvaluationOutcome&)>& on_done) {
+void LocalEvaluator::Evaluate(
+    const std::vector<EvaluationJob>& jobs,
+    const std::function<void(std::size_t, const EvaluationOutcome&)>& on_done) {
   // Finished jobs come back through `done`; the calling thread hands them to on_done one at a
   // time. After a failure no new job starts, and the jobs in flight are waited for, since they
   // refer to `jobs`.

@@ -30,7 +30,8 @@ std::optional<int> ParseCommandLine(CLI::App& app, int argc, char** argv) {
 void SetupLogging(std::string_view program, std::string_view level) {
   const auto parsed = spdlog::level::from_str(std::string(level));
   if (parsed == spdlog::level::off && level != "off")
-    ThrowInvalid("--log-level: \"" + std::string(level) + "\" is not one of trace, debug, info, warn, error, off");
+    ThrowInvalid("--log-level: \"" + std::string(level) +
+                 "\" is not one of trace, debug, info, warn, error, off");
   auto logger = spdlog::stderr_color_mt(std::string(program));
   logger->set_pattern("%Y-%m-%dT%H:%M:%S.%e %l %n: %v");
   logger->set_level(parsed);

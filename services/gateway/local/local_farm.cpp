@@ -56,7 +56,9 @@ LocalFarm::LocalFarm(std::shared_ptr<const sim::SimModel> model, int threads, st
   state_->pool = std::make_unique<ThreadPool>(threads);
 }
 
-LocalFarm::~LocalFarm() { state_->pool.reset(); }
+LocalFarm::~LocalFarm() {
+  state_->pool.reset();
+}
 
 std::vector<WorkerInfo> LocalFarm::Workers() {
   std::lock_guard<std::mutex> lock(state_->mutex);
@@ -125,8 +127,9 @@ FarmEvaluation LocalFarm::Evaluate(const gait::Genome& genome, const sim::TrialO
   const auto wait = std::chrono::duration<double>(std::max(0.1, timeout_s));
   if (!call->cv.wait_for(lock, wait, [&] { return call->started; })) {
     call->abandoned = true;
-    throw Error(ErrorCode::kResourceExhausted,
-                "worker " + state->worker_id + ": no free thread within " + FormatNumber(timeout_s) + " s");
+    throw Error(
+        ErrorCode::kResourceExhausted,
+        "worker " + state->worker_id + ": no free thread within " + FormatNumber(timeout_s) + " s");
   }
   call->cv.wait(lock, [&] { return call->finished; });
   if (call->error) std::rethrow_exception(call->error);

@@ -12,7 +12,8 @@
 namespace evogait::experiment {
 
 // Runs one job on this thread: the trial (or the robust set of trials) and its wall time.
-EvaluationOutcome RunJob(const sim::SimModel& model, const EvaluationJob& job, const std::string& worker);
+EvaluationOutcome RunJob(const sim::SimModel& model, const EvaluationJob& job,
+                         const std::string& worker);
 
 // Trials on a pool of `threads` threads of this process, sharing one model. on_done runs on
 // the thread that called Evaluate.

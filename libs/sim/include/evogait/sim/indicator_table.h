@@ -32,10 +32,10 @@ struct IndicatorSpec {
   void (*set)(TrialResult&, double);
 };
 
-#define EVOGAIT_INDICATOR(field_path, kind_value, name_text, unit_text, meaning_text)       \
-  IndicatorSpec {                                                                        \
-    name_text, unit_text, meaning_text, kind_value,                                      \
-        [](const TrialResult& r) { return static_cast<double>(r.field_path); },          \
+#define EVOGAIT_INDICATOR(field_path, kind_value, name_text, unit_text, meaning_text)           \
+  IndicatorSpec {                                                                               \
+    name_text, unit_text, meaning_text, kind_value,                                             \
+        [](const TrialResult& r) { return static_cast<double>(r.field_path); },                 \
         [](TrialResult& r, double v) { r.field_path = static_cast<decltype(r.field_path)>(v); } \
   }
 

@@ -13,16 +13,16 @@ namespace evogait::sim {
 struct TrialResult {
   Indicators indicators;
   double fitness = 0.0;
-  double sim_time_s = 0.0;     // simulated time including the settle phase
+  double sim_time_s = 0.0;  // simulated time including the settle phase
   long long physics_steps = 0;
   bool fell_during_settle = false;
 };
 
 // A recorded trajectory for replay: torso pose and leg joint angles at record_rate_hz.
 struct TrajectoryFrame {
-  double t_s;                       // simulated time since placement (settle included)
-  double position_m[3];             // torso frame origin, world
-  double orientation_wxyz[4];       // torso frame orientation, world
+  double t_s;                  // simulated time since placement (settle included)
+  double position_m[3];        // torso frame origin, world
+  double orientation_wxyz[4];  // torso frame orientation, world
   gait::LegTargets joint_angles_rad;
 };
 struct Trajectory {
