@@ -156,13 +156,23 @@ std::string Header(const Reply& r, const std::string& key) {
 // An HTTP/1.1 request on a plain socket, for requests httplib::Client cannot make (no
 // Content-Type on a body, a malformed request line). Returns the raw response, read up to the
 // end of its Content-Length.
-std::string RawRequest(int port, const std::string& request) {
+// A TCP connection to 127.0.0.1:port (-1 if it cannot connect).
+int ConnectLoopback(int port) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
   addr.sin_port = htons(static_cast<std::uint16_t>(port));
   inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
-  EXPECT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
+  if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0) {
+    close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+std::string RawRequest(int port, const std::string& request) {
+  const int fd = ConnectLoopback(port);
+  EXPECT_GE(fd, 0);
   EXPECT_EQ(send(fd, request.data(), request.size(), 0), static_cast<ssize_t>(request.size()));
   std::string out;
   char buf[4096];
@@ -987,12 +997,8 @@ TEST_F(GatewayTest, ErrorMessagesPrintNumbersAsWritten) {
 TEST_F(GatewayTest, IdleConnectionsDoNotDelayOthers) {
   std::vector<int> idle;
   for (int i = 0; i < 64; ++i) {
-    const int fd = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_port = htons(static_cast<std::uint16_t>(gateway_->port()));
-    inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
-    ASSERT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
+    const int fd = ConnectLoopback(gateway_->port());
+    ASSERT_GE(fd, 0);
     const std::string half = "GET /api/v1/healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n";
     ASSERT_EQ(send(fd, half.data(), half.size(), 0), static_cast<ssize_t>(half.size()));
     idle.push_back(fd);
@@ -1020,12 +1026,8 @@ TEST_F(GatewayTest, SilentConnectionsAreClosed) {
   o.read_timeout_s = 0.3;
   gateway_ = std::make_unique<Gateway>(o, farm_);
   gateway_->Start();
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(static_cast<std::uint16_t>(gateway_->port()));
-  inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
-  ASSERT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
+  const int fd = ConnectLoopback(gateway_->port());
+  ASSERT_GE(fd, 0);
   timeval tv{10, 0};  // the test's own limit: far beyond the server's 0.3 s
   setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   char buf[64];

@@ -111,24 +111,10 @@ class Client {
   std::set<std::string> workers_;
 };
 
-class DdsFailures : public ::testing::Test {
+class DdsFailures : public ServiceTest {
  protected:
+  DdsFailures() : ServiceTest("evogait-ddsfail") {}
   static void SetUpTestSuite() { JoinTestDomain(); }
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evogait-ddsfail-" + std::to_string(getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    db_ = (dir_ / "results.sqlite").string();
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  std::string Log(const std::string& name) const { return (dir_ / (name + ".log")).string(); }
-
-  fs::path dir_;
-  std::string db_;
 };
 
 // A genome the worker cannot run gets a refusal with the invalid-argument code and a message

@@ -16,19 +16,9 @@ namespace {
 using evogait::experiment::ExperimentConfig;
 namespace fs = std::filesystem;
 
-class Distributed : public ::testing::Test {
+class Distributed : public ServiceTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("evogait-dist-" + std::to_string(getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    db_ = (dir_ / "results.sqlite").string();
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  std::string Log(const std::string& name) const { return (dir_ / (name + ".log")).string(); }
+  Distributed() : ServiceTest("evogait-dist") {}
 
   static ExperimentConfig Config(int population, int generations) {
     ExperimentConfig c;
@@ -80,8 +70,6 @@ class Distributed : public ::testing::Test {
     EXPECT_EQ(static_cast<long long>(keys.size()), total);
   }
 
-  fs::path dir_;
-  std::string db_;
 };
 
 // Two simulator processes share a whole experiment; the result equals the in-process runner's.

@@ -7,7 +7,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -93,3 +96,26 @@ bool WaitFor(F done, double timeout_s) {
   }
   return done();
 }
+
+// A fixture with a fresh directory per test (named after the test, removed unless it failed, so
+// the logs of a failure stay) and a database path in it.
+class ServiceTest : public ::testing::Test {
+ protected:
+  explicit ServiceTest(std::string prefix) : prefix_(std::move(prefix)) {}
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           (prefix_ + "-" + std::to_string(getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    db_ = (dir_ / "results.sqlite").string();
+  }
+  void TearDown() override {
+    if (!HasFailure()) std::filesystem::remove_all(dir_);
+  }
+  std::string Log(const std::string& name) const { return (dir_ / (name + ".log")).string(); }
+
+  std::string prefix_;
+  std::filesystem::path dir_;
+  std::string db_;
+};

@@ -48,19 +48,10 @@ void Validate(const ExperimentConfig& c) {
   if (c.initial != "uniform" && c.initial != "stance")
     ThrowInvalid("initial: \"" + c.initial + "\" is not one of uniform, stance");
   if (!(c.initial_spread > 0.0 && c.initial_spread <= 1.0)) ThrowInvalid("initial_spread: must be in (0, 1]");
-  if (c.algorithm == "ga") {
-    try {
-      c.ga.Validate(c.population_size);
-    } catch (const Error& e) {
-      throw Error(e.code(), std::string(e.what()).rfind("ga.", 0) == 0 ? e.what() : "ga." + std::string(e.what()));
-    }
-  }
+  // The optimisers' validators name their fields with the section ("ga.elitism", ...).
+  if (c.algorithm == "ga") c.ga.Validate(c.population_size);
   if (c.algorithm == "cmaes") {
-    try {
-      c.cmaes.Validate();
-    } catch (const Error& e) {
-      throw Error(e.code(), std::string(e.what()).rfind("cmaes.", 0) == 0 ? e.what() : "cmaes." + std::string(e.what()));
-    }
+    c.cmaes.Validate();
     if (c.population_size < 2) ThrowInvalid("population_size: cmaes needs at least 2");
   }
   for (const auto& [key, value] : c.fixed_genes) {
