@@ -3,6 +3,8 @@
 //                        [--record FILE.json]
 //   evogait-sim evaluate --db FILE.sqlite --evaluation ID [--record FILE.json]   (exact replay)
 //   evogait-sim bench [--trials N] [--genome FILE.json]
+//   evogait-sim export --genome FILE.json --format naoqi-python|json|csv [--duration S]
+//                      [--rate-hz R] [--output FILE]       (a gait for a real Nao)
 // Exit codes (error.h): 0 done, 2 bad input (missing file, malformed JSON, bad value), 1 internal.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -14,6 +16,7 @@
 #include "evogait/common/error.h"
 #include "evogait/service/cli.h"
 #include "evogait/common/json_fields.h"
+#include "evogait/export/naoqi_export.h"
 #include "evogait/experiment/experiment_config.h"
 #include "evogait/store/store.h"
 #include "evogait/gait/genome.h"
@@ -86,6 +89,17 @@ int main(int argc, char** argv) {
   bool validate_per_condition = false;
   validate->add_flag("--per-condition", validate_per_condition, "include every condition's indicators");
 
+  auto* exp = app.add_subcommand("export", "export a gait's joint timeline for a real Nao (NAOqi)");
+  std::string export_genome, export_format = "naoqi-python", export_output;
+  evogait::exporter::ExportOptions export_options;
+  exp->add_option("--genome", export_genome, "genome JSON file")->required();
+  exp->add_option("--format", export_format, "naoqi-python, json or csv")
+      ->check(CLI::IsMember({"naoqi-python", "json", "csv"}))
+      ->capture_default_str();
+  exp->add_option("--duration", export_options.duration_s, "gait time in seconds, blend-in included")->capture_default_str();
+  exp->add_option("--rate-hz", export_options.rate_hz, "samples per second")->capture_default_str();
+  exp->add_option("--output", export_output, "write to this file (default: stdout)");
+
   auto* bench = app.add_subcommand("bench", "measure trial throughput on one core");
   int trials = 5;
   std::string bench_genome = std::string(EVOGAIT_CONFIG_DIR) + "/genomes/walking.json";
@@ -145,6 +159,23 @@ int main(int argc, char** argv) {
                                                  validate_conditions, static_cast<std::uint64_t>(validate_seed));
       if (!validate_per_condition) report.erase("per_condition");
       std::cout << report.dump() << "\n";
+      return 0;
+    }
+    if (*exp) {
+      const auto genome = LoadGenome(export_genome);
+      const auto timeline = evogait::exporter::ExportTimeline(model->robot(), genome, export_options);
+      evogait::exporter::Provenance provenance;
+      provenance.genome = evogait::gait::ToJson(genome);
+      provenance.source = "genome file " + export_genome;
+      provenance.commit = evogait::exporter::BuildCommit();
+      const std::string text = export_format == "json"  ? evogait::exporter::ToJson(timeline, provenance).dump() + "\n"
+                               : export_format == "csv" ? evogait::exporter::ToCsv(timeline, provenance)
+                                                        : evogait::exporter::ToNaoqiPython(timeline, provenance);
+      if (export_output.empty()) {
+        std::cout << text;
+      } else {
+        WriteFile(export_output, text);
+      }
       return 0;
     }
     if (*bench) {

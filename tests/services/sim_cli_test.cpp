@@ -111,3 +111,21 @@ TEST(SimCli, BenchPrintsThroughput) {
   EXPECT_GT(j["real_time_factor"].get<double>(), 0.0);
   EXPECT_EQ(j["physics_steps"].get<int>(), 5500);
 }
+
+// export writes a NAOqi script that Python compiles, and refuses a gait the robot cannot follow
+// with exit code 2 and the joint's name.
+TEST(SimCli, ExportWritesAScriptAndRefusesOverLimitGaits) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("evogait-cli-export-" + std::to_string(getpid()) + ".py")).string();
+  const RunResult r = RunCommand(Sim() + " export --genome " + kGenomes + "robust.json --format naoqi-python --output " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(ReadAll(path).find("angleInterpolation(NAMES, ANGLES, TIMES, True)"), std::string::npos);
+  EXPECT_EQ(RunCommand("python3 -m py_compile " + path).exit_code, 0);
+  std::filesystem::remove(path);
+  const RunResult csv = RunCommand(Sim() + " export --genome " + kGenomes + "walking.json --format csv --duration 1");
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  EXPECT_NE(csv.out.find("time_s,LHipYawPitch"), std::string::npos);
+  auto bad = nlohmann::json::parse(ReadAll(kGenomes + "walking.json"));
+  bad["knee_pitch_offset_deg"] = 0.0;
+  bad["knee_pitch_amplitude_deg"] = 30.0;
+  ExpectOneLineError(RunCommand(Sim() + " export --genome " + WriteTemp("evogait-export-bad.json", bad.dump())), "KneePitch at ");
+}

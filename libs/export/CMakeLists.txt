@@ -1,0 +1,15 @@
+# Gaits exported for a real Nao (NAOqi): pure, the CPG and the robot model's limits only.
+find_package(Git QUIET)
+set(evogait_commit "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${EVOGAIT_SOURCE_DIR} rev-parse --short HEAD
+                  OUTPUT_VARIABLE evogait_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_rc)
+  if(NOT git_rc EQUAL 0 OR evogait_commit STREQUAL "")
+    set(evogait_commit "unknown")
+  endif()
+endif()
+add_library(evogait_export src/naoqi_export.cpp)
+target_include_directories(evogait_export PUBLIC include)
+target_link_libraries(evogait_export PUBLIC evogait_gait evogait_robot nlohmann_json::nlohmann_json)
+target_compile_definitions(evogait_export PRIVATE EVOGAIT_COMMIT="${evogait_commit}")
+evogait_target_defaults(evogait_export)

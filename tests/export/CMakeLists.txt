@@ -1,0 +1,1 @@
+evogait_add_test(export_tests SOURCES naoqi_export_test.cpp LIBS evogait_export)
