@@ -96,8 +96,11 @@ RUN apt-get update \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=builder /out/evogait-gateway /usr/local/bin/
 RUN if ldd /usr/local/bin/evogait-gateway | grep 'not found'; then exit 1; fi
+# The model's joint limits, for exports of a gait for a real Nao (no physics runs here).
+COPY models/ /usr/share/evogait/models/
 ENV FASTRTPS_DEFAULT_PROFILES_FILE=/etc/evogait/dds/lan.xml \
     EVOGAIT_DDS_DOMAIN=0 \
+    EVOGAIT_MODEL=/usr/share/evogait/models/nao/nao_h25_v5.urdf \
     EVOGAIT_DB=/data/results.sqlite \
     EVOGAIT_BIND=0.0.0.0 \
     EVOGAIT_PORT=8080

@@ -13,8 +13,8 @@ file(CONFIGURE OUTPUT "${openapi_cpp}" CONTENT
 
 find_package(prometheus-cpp REQUIRED)
 
-# The HTTP layer runs no physics: it links the store, the experiment configuration and the
-# engine-neutral trial types only.
+# The HTTP layer runs no physics: it links the store, the experiment configuration, the
+# engine-neutral trial types and the exporter (the robot model's limits) only.
 add_library(evogait_gateway
   api.cpp
   http.cpp
@@ -26,7 +26,7 @@ add_library(evogait_gateway
 )
 target_include_directories(evogait_gateway PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evogait_gateway
-  PUBLIC evogait_experiment evogait_sim_core evogait_store nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
+  PUBLIC evogait_experiment evogait_sim_core evogait_store evogait_export nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
   PRIVATE prometheus-cpp::core Threads::Threads)
 evogait_target_defaults(evogait_gateway)
 

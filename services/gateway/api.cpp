@@ -15,6 +15,7 @@
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
 #include "evogait/experiment/experiment_config.h"
+#include "evogait/export/naoqi_export.h"
 #include "evogait/experiment/runner.h"
 #include "evogait/sim/trial_json.h"
 #include "evogait/store/store.h"
@@ -63,6 +64,17 @@ struct Gateway::Impl {
   };
 
   Impl(GatewayOptions o, Farm& f) : options(std::move(o)), farm(f), pool(options.db_path) {
+    // The robot model's joint limits, for exports. A gateway without a model still serves
+    // everything else; an export then answers 503.
+    if (!options.model_path.empty()) {
+      try {
+        robot = std::make_unique<robot::RobotModel>(robot::RobotModel::LoadFile(options.model_path));
+      } catch (const std::exception& e) {
+        robot_error = e.what();
+      }
+    } else {
+      robot_error = "no robot model configured (--model)";
+    }
     const std::string id = "([^/]+)";
     auto add = [&](const char* method, const std::string& regex, const char* label, Handler h) {
       routes.push_back({method, std::regex("/api/v1" + regex), std::string("/api/v1") + label,
@@ -79,6 +91,7 @@ struct Gateway::Impl {
         &Impl::Evaluations);
     add("GET", "/experiments/" + id + "/best", "/experiments/{id}/best", &Impl::Best);
     add("POST", "/evaluations", "/evaluations", &Impl::Evaluate);
+    add("GET", "/evaluations/" + id + "/export", "/evaluations/{id}/export", &Impl::Export);
     add("GET", "/workers", "/workers", &Impl::Workers);
     add("GET", "/healthz", "/healthz", &Impl::Healthz);
     add("GET", "/metrics", "/metrics", &Impl::Metrics);
@@ -345,6 +358,42 @@ struct Gateway::Impl {
     SendJson(res, 200, j);
   }
 
+  // A stored evaluation's gait for a real Nao (docs/api.md).
+  void Export(const httplib::Request& req, httplib::Response& res, const Args& args) {
+    const QueryParams q(req, {"format", "duration_s", "rate_hz"});
+    const std::int64_t id = ParseId(args[0]);
+    const std::string format = q.OneOf("format", {"naoqi-python", "json", "csv"}, "naoqi-python");
+    exporter::ExportOptions o;
+    if (auto d = q.Number("duration_s")) o.duration_s = *d;
+    if (auto r = q.Number("rate_hz")) o.rate_hz = *r;
+    if (!robot) throw Error(ErrorCode::kUnavailable, "export: " + robot_error);
+    auto s = pool.Acquire();
+    const auto row = s->GetEvaluation(id);
+    if (!row) throw HttpError(404, "evaluation " + std::to_string(id) + " does not exist");
+    const auto experiment = RequireExperiment(*s, row->experiment_id);
+    const auto config = experiment::ExperimentConfigFromJson(ParseJson(experiment.config_json, "stored configuration"));
+    o.blend_s = config.trial.blend_s;  // the same blend-in as the trial it was judged by
+    if (!q.Get("duration_s")) o.duration_s = config.trial.duration_s;
+    const gait::Genome genome = gait::FromVector(row->genes);
+    const auto timeline = exporter::ExportTimeline(*robot, genome, o);
+    exporter::Provenance p;
+    p.genome = gait::ToJson(genome);
+    p.source = "evaluation " + std::to_string(id) + " (experiment " + std::to_string(row->experiment_id) + " \"" +
+               experiment.name + "\", generation " + std::to_string(row->generation) + ", individual " +
+               std::to_string(row->individual) + ")";
+    p.seed = experiment::TrialSeed(config.seed, row->generation, row->individual);
+    p.commit = exporter::BuildCommit();
+    res.status = 200;
+    if (format == "json") {
+      res.set_content(Dump(exporter::ToJson(timeline, p)), kJson);
+    } else if (format == "csv") {
+      res.set_content(exporter::ToCsv(timeline, p), kCsv);
+    } else {
+      res.set_header("Content-Disposition", "attachment; filename=\"evogait-evaluation-" + std::to_string(id) + ".py\"");
+      res.set_content(exporter::ToNaoqiPython(timeline, p), "text/x-python");
+    }
+  }
+
   void Workers(const httplib::Request& req, httplib::Response& res, const Args&) {
     const QueryParams q(req, {});
     json items = json::array();
@@ -401,6 +450,8 @@ struct Gateway::Impl {
   StorePool pool;
   std::vector<Route> routes;
   gateway::Metrics metrics;
+  std::unique_ptr<robot::RobotModel> robot;  // joint limits for exports; null without a model
+  std::string robot_error;
   std::mutex cache_mutex;
   std::map<std::int64_t, std::pair<std::int64_t, std::string>> generations_cache;  // id -> (count, body)
 

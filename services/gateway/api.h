@@ -19,6 +19,7 @@ namespace evogait::gateway {
 
 struct GatewayOptions {
   std::string db_path;
+  std::string model_path;  // the robot URDF, for the joint limits of exports; empty: no exports
   std::string bind_address = "127.0.0.1";
   int port = 8080;           // 0 = an ephemeral port chosen at Start()
   std::string bearer_token;  // empty = no authentication on POST routes

@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "api.h"
+#include "evogait/robot/robot_model.h"
 #include "dds_farm.h"
 #include "evogait/service/cli.h"
 #include "evogait/service/run_app.h"
@@ -52,6 +53,9 @@ int main(int argc, char** argv) {
   cli.add_option("--port", options.port, "TCP port (0: any free port)")->check(CLI::Range(0, 65535))->capture_default_str();
   cli.add_option("--bind", options.bind_address, "address to bind")->capture_default_str();
   cli.add_option("--token", options.bearer_token, "bearer token required by POST endpoints");
+  options.model_path = evogait::robot::DefaultUrdfPath();
+  cli.add_option("--model", options.model_path, "robot URDF, for the joint limits of exports (EVOGAIT_MODEL)")
+      ->capture_default_str();
   cli.add_option("--threads", options.threads, "HTTP server threads (each open connection being read holds one)")
       ->check(CLI::Range(1, 4096))
       ->capture_default_str();

@@ -25,6 +25,7 @@
 #include "evogait/experiment/experiment_config.h"
 #include "evogait/experiment/runner.h"
 #include "evogait/sim/trial_json.h"
+#include "evogait/robot/robot_model.h"
 #include "evogait/store/store.h"
 #include "temp_dir.h"
 
@@ -207,6 +208,7 @@ class GatewayTest : public ::testing::Test {
     o.bearer_token = token;
     o.max_body_bytes = max_body;
     o.evaluation_timeout_s = 77;
+    o.model_path = robot::DefaultUrdfPath();
     gateway_ = std::make_unique<Gateway>(o, farm_);
     gateway_->Start();
     client_ = std::make_unique<httplib::Client>("127.0.0.1", gateway_->port());
@@ -1108,6 +1110,35 @@ TEST_F(GatewayTest, EvaluationTotalsAgree) {
   EXPECT_EQ(Get(base).Json()["total"], 6);
   EXPECT_EQ(Get(base + "?fell=true").Json()["total"].get<int>() + Get(base + "?fell=false").Json()["total"].get<int>(), 6);
   EXPECT_EQ(Get(base + "?generation=1").Json()["total"], 3);
+}
+
+// A stored evaluation exported for a real Nao: a NAOqi script by default, JSON and CSV on
+// request, refused with 400 naming the joint when the real robot cannot follow it.
+TEST_F(GatewayTest, ExportsAStoredEvaluation) {
+  const auto id = Insert(SmallExperiment("exported"), "running");
+  Db()->InsertEvaluation(Row(id, 0, 0, 0.5));
+  store::EvaluationRow over = Row(id, 0, 1, 0.1);
+  over.genes[5] = 0.0;   // knee_pitch_offset_deg
+  over.genes[3] = 30.0;  // knee_pitch_amplitude_deg: the knee swings past its stop
+  Db()->InsertEvaluation(over);
+  const auto rows = Db()->GenerationEvaluations(id, 0);
+  const std::string base = "/api/v1/evaluations/" + std::to_string(rows[0].id) + "/export";
+  const auto script = Get(base);
+  ASSERT_EQ(script.status, 200) << script.body;
+  EXPECT_EQ(script.content_type, "text/x-python");
+  EXPECT_NE(script.body.find("angleInterpolation(NAMES, ANGLES, TIMES, True)"), std::string::npos);
+  EXPECT_NE(script.body.find("experiment " + std::to_string(id)), std::string::npos);
+  const auto j = Get(base + "?format=json&duration_s=2&rate_hz=20");
+  ASSERT_EQ(j.status, 200) << j.body;
+  EXPECT_EQ(j.Json()["names"].size(), 12u);
+  EXPECT_EQ(j.Json()["times_s"].size(), 40u + 20u);  // 2 s of gait and 1 s back to standing at 20 Hz
+  const auto csv = Get(base + "?format=csv");
+  ASSERT_EQ(csv.status, 200);
+  EXPECT_NE(csv.body.find("time_s,LHipYawPitch"), std::string::npos);
+  ExpectJsonError(Get("/api/v1/evaluations/" + std::to_string(rows[1].id) + "/export"), 400, "KneePitch at ");
+  ExpectJsonError(Get("/api/v1/evaluations/999999/export"), 404, "evaluation 999999");
+  ExpectJsonError(Get(base + "?format=pdf"), 400, "format");
+  ExpectJsonError(Get(base + "?rate_hz=0"), 400, "rate_hz");
 }
 
 }  // namespace evogait::gateway

@@ -21,6 +21,13 @@ double Smoothstep(double u) {
   return u * u * (3.0 - 2.0 * u);
 }
 
+// Four significant digits: enough to see how far a sample is out of range.
+std::string Short(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
 std::string Time(double t) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f s", t);
@@ -82,13 +89,13 @@ JointTimeline ExportTimeline(const robot::RobotModel& robot, const gait::Genome&
       const robot::Joint& joint = *joints[j];
       const double q = t.angles_rad[i][j];
       if (q < joint.lower_rad - 1e-12 || q > joint.upper_rad + 1e-12)
-        ThrowInvalid(t.names[j] + " at " + Time(t.times_s[i]) + ": " + FormatNumber(q) + " rad is outside the joint's range [" +
-                     FormatNumber(joint.lower_rad) + ", " + FormatNumber(joint.upper_rad) + "] rad");
+        ThrowInvalid(t.names[j] + " at " + Time(t.times_s[i]) + ": " + Short(q) + " rad is outside the joint's range [" +
+                     Short(joint.lower_rad) + ", " + Short(joint.upper_rad) + "] rad");
       const double speed = std::fabs(q - previous[j]) / (t.times_s[i] - previous_time);
       const double max_speed = options.speed_margin * joint.velocity_limit_rad_per_s;
       if (speed > max_speed)
-        ThrowInvalid(t.names[j] + " at " + Time(t.times_s[i]) + ": " + FormatNumber(speed) +
-                     " rad/s is above the joint's maximum speed of " + FormatNumber(max_speed) + " rad/s");
+        ThrowInvalid(t.names[j] + " at " + Time(t.times_s[i]) + ": " + Short(speed) +
+                     " rad/s is above the joint's maximum speed of " + Short(max_speed) + " rad/s");
     }
     previous = t.angles_rad[i];
     previous_time = t.times_s[i];

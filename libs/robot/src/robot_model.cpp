@@ -1,6 +1,9 @@
 #include "evogait/robot/robot_model.h"
 
+#include <cstdlib>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <urdf_parser/urdf_parser.h>
 
 #include "evogait/common/error.h"
@@ -76,6 +79,19 @@ Eigen::Isometry3d JointMotion(const Joint& joint, double q_rad) {
     t.linear() = Eigen::AngleAxisd(q_rad, joint.axis).toRotationMatrix();
   }
   return t;
+}
+
+std::string DefaultUrdfPath() {
+  if (const char* env = std::getenv("EVOGAIT_MODEL")) return env;
+  return std::string(EVOGAIT_MODELS_DIR) + "/nao/nao_h25_v5.urdf";
+}
+
+RobotModel RobotModel::LoadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(ErrorCode::kNotFound, "robot model " + path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return FromUrdf(ss.str());
 }
 
 RobotModel RobotModel::FromUrdf(std::string_view urdf_xml) {

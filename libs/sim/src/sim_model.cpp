@@ -70,10 +70,7 @@ std::shared_ptr<const SimModel> SimModel::FromUrdf(std::string_view urdf_xml) {
   return m;
 }
 
-std::string SimModel::DefaultUrdfPath() {
-  if (const char* env = std::getenv("EVOGAIT_MODEL")) return env;
-  return std::string(EVOGAIT_MODELS_DIR) + "/nao/nao_h25_v5.urdf";
-}
+std::string SimModel::DefaultUrdfPath() { return robot::DefaultUrdfPath(); }
 
 std::shared_ptr<const SimModel> SimModel::LoadFile(const std::string& path) {
   std::ifstream in(path);

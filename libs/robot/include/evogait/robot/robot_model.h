@@ -64,6 +64,8 @@ class RobotModel {
   // Parses URDF text. Throws Error(kInvalidArgument) for malformed URDF, a joint type other
   // than revolute/fixed, or mesh collision geometry.
   static RobotModel FromUrdf(std::string_view urdf_xml);
+  // Reads and parses a URDF file; Error(kNotFound) if it cannot be read.
+  static RobotModel LoadFile(const std::string& path);
 
   const std::string& name() const { return name_; }
   const std::vector<Link>& links() const { return links_; }
@@ -86,6 +88,10 @@ class RobotModel {
 };
 
 // The rotation of a revolute joint at angle q about its unit axis.
+// The robot model every program uses unless told otherwise: $EVOGAIT_MODEL, or the project's
+// Nao H25 V5 (models/nao/nao_h25_v5.urdf).
+std::string DefaultUrdfPath();
+
 Eigen::Isometry3d JointMotion(const Joint& joint, double q_rad);
 
 }  // namespace evogait::robot
