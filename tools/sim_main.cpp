@@ -89,16 +89,16 @@ int main(int argc, char** argv) {
   bool validate_per_condition = false;
   validate->add_flag("--per-condition", validate_per_condition, "include every condition's indicators");
 
-  auto* exp = app.add_subcommand("export", "export a gait's joint timeline for a real Nao (NAOqi)");
+  auto* export_cmd = app.add_subcommand("export", "export a gait's joint timeline for a real Nao (NAOqi)");
   std::string export_genome, export_format = "naoqi-python", export_output;
   evogait::exporter::ExportOptions export_options;
-  exp->add_option("--genome", export_genome, "genome JSON file")->required();
-  exp->add_option("--format", export_format, "naoqi-python, json or csv")
+  export_cmd->add_option("--genome", export_genome, "genome JSON file")->required();
+  export_cmd->add_option("--format", export_format, "naoqi-python, json or csv")
       ->check(CLI::IsMember({"naoqi-python", "json", "csv"}))
       ->capture_default_str();
-  exp->add_option("--duration", export_options.duration_s, "gait time in seconds, blend-in included")->capture_default_str();
-  exp->add_option("--rate-hz", export_options.rate_hz, "samples per second")->capture_default_str();
-  exp->add_option("--output", export_output, "write to this file (default: stdout)");
+  export_cmd->add_option("--duration", export_options.duration_s, "gait time in seconds, blend-in included")->capture_default_str();
+  export_cmd->add_option("--rate-hz", export_options.rate_hz, "samples per second")->capture_default_str();
+  export_cmd->add_option("--output", export_output, "write to this file (default: stdout)");
 
   auto* bench = app.add_subcommand("bench", "measure trial throughput on one core");
   int trials = 5;
@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
       std::cout << report.dump() << "\n";
       return 0;
     }
-    if (*exp) {
+    if (*export_cmd) {
       const auto genome = LoadGenome(export_genome);
       const auto timeline = evogait::exporter::ExportTimeline(model->robot(), genome, export_options);
       evogait::exporter::Provenance provenance;

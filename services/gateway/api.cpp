@@ -1,5 +1,8 @@
 #include "api.h"
 
+// Eigen (through the robot model) before httplib: <resolv.h> defines a macro _res that Eigen uses.
+#include "evogait/export/naoqi_export.h"
+
 #include <httplib.h>
 
 #include <algorithm>
@@ -15,7 +18,6 @@
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
 #include "evogait/experiment/experiment_config.h"
-#include "evogait/export/naoqi_export.h"
 #include "evogait/experiment/runner.h"
 #include "evogait/sim/trial_json.h"
 #include "evogait/store/store.h"

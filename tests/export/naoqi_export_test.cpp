@@ -36,7 +36,7 @@ gait::Genome Genome(const std::string& name) {
   return gait::GenomeFromJson(ParseJson(ReadText(std::string(EVOGAIT_CONFIG_DIR) + "/genomes/" + name), name));
 }
 
-int Run(const std::string& command) {
+int Shell(const std::string& command) {
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -152,7 +152,7 @@ TEST(NaoqiExport, ScriptCompilesAndPlaysTheTimeline) {
   EXPECT_NE(script.find("Commit: abc123"), std::string::npos);
   EXPECT_NE(script.find("Trial seed: 3"), std::string::npos);
   std::ofstream((dir.path / "gait.py").string()) << script;
-  ASSERT_EQ(Run("python3 -m py_compile " + (dir.path / "gait.py").string()), 0);
+  ASSERT_EQ(Shell("python3 -m py_compile " + (dir.path / "gait.py").string()), 0);
 
   std::ofstream((dir.path / "naoqi.py").string()) << R"(import json, os
 CALLS = []
@@ -168,7 +168,7 @@ class _Proxy(object):
 def ALProxy(name, ip, port):
     return _Proxy(name, ip, port)
 )";
-  ASSERT_EQ(Run("cd " + dir.path.string() + " && python3 gait.py --ip 10.0.0.2 > out.txt"), 0);
+  ASSERT_EQ(Shell("cd " + dir.path.string() + " && python3 gait.py --ip 10.0.0.2 > out.txt"), 0);
   const auto calls = nlohmann::json::parse(ReadText((dir.path / "calls.json").string()));
   std::vector<std::string> methods;
   for (const auto& c : calls) methods.push_back(c[1].get<std::string>());

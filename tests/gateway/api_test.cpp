@@ -721,6 +721,7 @@ TEST_F(GatewayTest, OpenApiDescribesEveryRoute) {
       {"/experiments/{id}/evaluations", "get"},
       {"/experiments/{id}/best", "get"},
       {"/evaluations", "post"},
+      {"/evaluations/{id}/export", "get"},
       {"/workers", "get"},
       {"/healthz", "get"},
       {"/metrics", "get"},
@@ -730,7 +731,7 @@ TEST_F(GatewayTest, OpenApiDescribesEveryRoute) {
     ASSERT_TRUE(doc["paths"][path].contains(method)) << method << " " << path;
     EXPECT_TRUE(doc["paths"][path][method].contains("responses")) << method << " " << path;
   }
-  EXPECT_EQ(doc["paths"].size(), 11u);
+  EXPECT_EQ(doc["paths"].size(), 12u);
   std::function<void(const json&)> check_refs = [&](const json& j) {
     if (j.is_object()) {
       if (j.contains("$ref")) {
