@@ -46,6 +46,7 @@ add_compile_definitions(EVOGAIT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
 add_subdirectory(libs/common)
 add_subdirectory(libs/robot)
 add_subdirectory(libs/gait)
+add_subdirectory(libs/mujoco)
 add_subdirectory(libs/sim)
 add_subdirectory(libs/evolve)
 add_subdirectory(libs/store)

@@ -3,6 +3,8 @@
 //                        [--record FILE.json]
 //   evogait-sim evaluate --db FILE.sqlite --evaluation ID [--record FILE.json]   (exact replay)
 //   evogait-sim bench [--trials N] [--genome FILE.json]
+//   evogait-sim crosscheck --genome FILE.json [--duration S] [--seed N]   (Bullet against MuJoCo)
+//   (evaluate, validate and bench take --engine bullet|mujoco)
 //   evogait-sim export --genome FILE.json --format naoqi-python|json|csv [--duration S]
 //                      [--rate-hz R] [--output FILE]       (a gait for a real Nao)
 // Exit codes (error.h): 0 done, 2 bad input (missing file, malformed JSON, bad value), 1 internal.
@@ -20,6 +22,7 @@
 #include "evogait/experiment/experiment_config.h"
 #include "evogait/store/store.h"
 #include "evogait/gait/genome.h"
+#include "evogait/sim/crosscheck.h"
 #include "evogait/sim/robust.h"
 #include "evogait/sim/trial.h"
 #include "evogait/sim/trial_json.h"
@@ -75,6 +78,10 @@ int main(int argc, char** argv) {
   genome_opt->excludes(db_opt);
   eval->add_option("--duration", duration_s, "gait time in seconds (default 10)");
   eval->add_option("--seed", seed, "seed for the trial's random choices");
+  std::string engine_name;
+  auto engine_check = CLI::IsMember({"bullet", "mujoco"});
+  eval->add_option("--engine", engine_name, "physics engine: bullet or mujoco (default: the options', else bullet)")
+      ->check(engine_check);
   eval->add_option("--options", options_path, "trial options JSON file");
   eval->add_option("--record", record_path, "write the trajectory to this JSON file");
 
@@ -86,6 +93,8 @@ int main(int argc, char** argv) {
   validate->add_option("--conditions", validate_conditions, "number of conditions")->check(CLI::Range(1, 1000))->capture_default_str();
   validate->add_option("--seed", validate_seed, "seed of the validation conditions")->capture_default_str();
   validate->add_option("--options", validate_options, "trial options JSON file (nominal settings)");
+  std::string validate_engine = "bullet";
+  validate->add_option("--engine", validate_engine, "physics engine: bullet or mujoco")->check(engine_check)->capture_default_str();
   bool validate_per_condition = false;
   validate->add_flag("--per-condition", validate_per_condition, "include every condition's indicators");
 
@@ -105,6 +114,17 @@ int main(int argc, char** argv) {
   std::string bench_genome = std::string(EVOGAIT_CONFIG_DIR) + "/genomes/walking.json";
   bench->add_option("--trials", trials, "number of trials")->check(CLI::Range(1, 10000));
   bench->add_option("--genome", bench_genome, "genome JSON file")->capture_default_str();
+  std::string bench_engine = "bullet";
+  bench->add_option("--engine", bench_engine, "physics engine: bullet or mujoco")->check(engine_check)->capture_default_str();
+
+  auto* cross = app.add_subcommand("crosscheck", "run a genome in Bullet and in MuJoCo and compare the outcomes");
+  std::string cross_genome, cross_options;
+  double cross_duration_s = 10.0;
+  long long cross_seed = 0;
+  cross->add_option("--genome", cross_genome, "genome JSON file")->required();
+  cross->add_option("--duration", cross_duration_s, "gait time in seconds")->capture_default_str();
+  cross->add_option("--seed", cross_seed, "seed for the trial's random choices")->capture_default_str();
+  cross->add_option("--options", cross_options, "trial options JSON file");
 
   if (auto code = evogait::service::ParseCommandLine(app, argc, argv)) return *code;
 
@@ -139,6 +159,7 @@ int main(int argc, char** argv) {
         if (seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
         options.seed = static_cast<std::uint64_t>(seed);
       }
+      if (!engine_name.empty()) options.engine = evogait::sim::EngineKindFromString(engine_name, "--engine");
       evogait::sim::Validate(options);
       evogait::sim::Trajectory trajectory;
       const auto result = robust.conditions > 0 && record_path.empty()
@@ -155,10 +176,24 @@ int main(int argc, char** argv) {
         options = evogait::sim::TrialOptionsFromJson(
             evogait::ParseJson(ReadFile(validate_options, "options"), "options " + validate_options), "trial");
       if (validate_seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
+      options.engine = evogait::sim::EngineKindFromString(validate_engine, "--engine");
       auto report = evogait::sim::ValidateGenome(*model, genome, options, evogait::sim::ConditionRanges{},
                                                  validate_conditions, static_cast<std::uint64_t>(validate_seed));
       if (!validate_per_condition) report.erase("per_condition");
       std::cout << report.dump() << "\n";
+      return 0;
+    }
+    if (*cross) {
+      const auto genome = LoadGenome(cross_genome);
+      evogait::sim::TrialOptions options;
+      if (!cross_options.empty())
+        options = evogait::sim::TrialOptionsFromJson(
+            evogait::ParseJson(ReadFile(cross_options, "options"), "options " + cross_options), "trial");
+      if (cross->count("--duration") > 0) options.duration_s = cross_duration_s;
+      if (cross_seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
+      options.seed = static_cast<std::uint64_t>(cross_seed);
+      evogait::sim::Validate(options);
+      std::cout << evogait::sim::ToJson(evogait::sim::Crosscheck(*model, genome, options)).dump() << "\n";
       return 0;
     }
     if (*export_cmd) {
@@ -181,6 +216,7 @@ int main(int argc, char** argv) {
     if (*bench) {
       const auto genome = LoadGenome(bench_genome);
       evogait::sim::TrialOptions options;
+      options.engine = evogait::sim::EngineKindFromString(bench_engine, "--engine");
       long long steps = 0;
       double sim_s = 0.0;
       const auto start = std::chrono::steady_clock::now();
@@ -191,7 +227,8 @@ int main(int argc, char** argv) {
       }
       const double wall_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      nlohmann::json out = {{"trials", trials},
+      nlohmann::json out = {{"engine", bench_engine},
+                            {"trials", trials},
                             {"time_step_s", options.physics.time_step_s},
                             {"solver_iterations", options.physics.solver_iterations},
                             {"physics_steps", steps},

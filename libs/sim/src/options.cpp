@@ -37,6 +37,14 @@ FitnessPreset FitnessPresetFromString(std::string_view s, std::string_view path)
                "\" (expected \"paper\", \"upright\" or \"original\")");
 }
 
+std::string_view ToString(EngineKind e) { return e == EngineKind::kMujoco ? "mujoco" : "bullet"; }
+
+EngineKind EngineKindFromString(std::string_view s, std::string_view path) {
+  if (s == "bullet") return EngineKind::kBullet;
+  if (s == "mujoco") return EngineKind::kMujoco;
+  ThrowInvalid(std::string(path) + ": unknown engine \"" + std::string(s) + "\" (expected \"bullet\" or \"mujoco\")");
+}
+
 void Validate(const TrialOptions& o) {
   RequireRange(o.duration_s, 0.01, 600.0, "trial.duration_s");
   RequireRange(o.settle_s, 0.0, 10.0, "trial.settle_s");
@@ -98,7 +106,12 @@ TrialOptions TrialOptionsFromJson(const nlohmann::json& j, std::string_view path
   RequireObjectWithKeys(j, path,
                         {"duration_s", "settle_s", "blend_s", "fall_torso_height_m",
                          "fall_tilt_deg", "record_rate_hz", "start_noise_deg", "seed", "physics",
-                         "servo", "fitness"});
+                         "servo", "fitness", "engine"});
+  if (j.contains("engine")) {
+    std::string engine;
+    ReadOptionalString(j, "engine", path, engine);
+    o.engine = EngineKindFromString(engine, JoinPath(path, "engine"));
+  }
   ReadOptionalNumber(j, "duration_s", path, o.duration_s);
   ReadOptionalNumber(j, "settle_s", path, o.settle_s);
   ReadOptionalNumber(j, "blend_s", path, o.blend_s);
@@ -174,7 +187,8 @@ nlohmann::json ToJson(const TrialOptions& o) {
            {{"control_rate_hz", o.servo.control_rate_hz},
             {"position_gain_per_s", o.servo.position_gain_per_s},
             {"effort_scale", o.servo.effort_scale}}},
-          {"fitness", ToJson(o.fitness)}};
+          {"fitness", ToJson(o.fitness)},
+          {"engine", ToString(o.engine)}};
 }
 
 }  // namespace evogait::sim

@@ -47,16 +47,6 @@ Principal PrincipalFrame(const Eigen::Matrix3d& inertia) {
 
 }  // namespace
 
-double ClipToLimits(double target_rad, const ActuatorLimits& limits) {
-  return std::clamp(target_rad, limits.lower_rad, limits.upper_rad);
-}
-
-double ServoVelocityCommand(double target_rad, double angle_rad, double gain_per_s,
-                            const ActuatorLimits& limits) {
-  const double v = gain_per_s * (target_rad - angle_rad);
-  return std::clamp(v, -limits.velocity_rad_per_s, limits.velocity_rad_per_s);
-}
-
 struct PhysicsWorld::Impl {
   const SimModel& model;
   PhysicsOptions physics;
@@ -241,15 +231,8 @@ void PhysicsWorld::Place(const gait::LegTargets& posture_rad) {
     const int b = im.model.body_of_leg_joint()[j];
     if (b > 0) q[static_cast<std::size_t>(b)] = ClipToLimits(posture_rad[j], im.model.limits()[static_cast<std::size_t>(b)]);
   }
-  // Height: forward kinematics with the torso at the origin, then lift so the lowest sole
-  // corner is on the ground (computed from the corners, not from bounding boxes).
-  const auto poses = robot::ForwardKinematics(im.model.tree(), Eigen::Isometry3d::Identity(), q);
-  double lowest = 1e9;
-  for (const Sole* s : {&im.model.left_sole(), &im.model.right_sole()}) {
-    for (const auto& c : s->Corners()) lowest = std::min(lowest, (poses[static_cast<std::size_t>(s->body)] * c).z());
-  }
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.translation().z() = -lowest;
+  base.translation().z() = PlacementHeight(im.model, q);
   const Eigen::Isometry3d base_com = base * im.com_in_body[0];
   im.body->setBasePos(ToBt(Eigen::Vector3d(base_com.translation())));
   im.body->setWorldToBaseRot(ToBt(Eigen::Matrix3d(base_com.linear().transpose())));
@@ -292,15 +275,6 @@ Eigen::Isometry3d PhysicsWorld::TorsoPose() const {
   return com * im.com_in_body[0].inverse();
 }
 
-TorsoSample PhysicsWorld::Torso(double gait_time_s) const {
-  const Eigen::Isometry3d t = TorsoPose();
-  // Angle between the torso's z axis and the vertical; atan2 stays accurate near zero, where
-  // acos of a float-rounded cosine would not.
-  const Eigen::Vector3d z = t.linear().col(2);
-  const double tilt = std::atan2(std::hypot(z.x(), z.y()), z.z());
-  return {gait_time_s, t.translation().x(), t.translation().y(), t.translation().z(), tilt};
-}
-
 gait::LegTargets PhysicsWorld::JointAngles() const {
   const auto& im = *impl_;
   gait::LegTargets q{};
@@ -330,20 +304,6 @@ std::array<PhysicsWorld::SoleState, 2> PhysicsWorld::Soles() const {
     }
   }
   return out;
-}
-
-double PhysicsWorld::LowestSoleCornerZ() const {
-  const auto& im = *impl_;
-  double lowest = 1e9;
-  for (const Sole* s : {&im.model.left_sole(), &im.model.right_sole()}) {
-    const int link = s->body - 1;
-    const btTransform& com = im.body->getLink(link).m_cachedWorldTransform;
-    for (const auto& c : s->Corners()) {
-      const Eigen::Vector3d in_com = im.com_in_body[static_cast<std::size_t>(s->body)].inverse() * c;
-      lowest = std::min(lowest, double((com * ToBt(in_com)).z()));
-    }
-  }
-  return lowest;
 }
 
 }  // namespace evogait::sim

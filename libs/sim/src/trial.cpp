@@ -1,116 +1,22 @@
 #include "evogait/sim/trial.h"
 
-#include <cmath>
-#include <numbers>
-#include <random>
-
-#include "evogait/sim/fitness.h"
+#include "evogait/mujoco/mujoco_world.h"
 #include "evogait/sim/physics_world.h"
+#include "evogait/sim/trial_loop.h"
 
 namespace evogait::sim {
-namespace {
 
-long long StepsFor(double seconds, double step_s) {
-  return static_cast<long long>(std::llround(seconds / step_s));
+std::unique_ptr<Engine> MakeEngine(EngineKind kind, const SimModel& model, const PhysicsOptions& physics,
+                                   const ServoOptions& servo) {
+  if (kind == EngineKind::kMujoco) return mujoco::MakeMujocoWorld(model, physics, servo);
+  return std::make_unique<PhysicsWorld>(model, physics, servo);
 }
 
-void Record(const PhysicsWorld& world, Trajectory& out) {
-  const Eigen::Isometry3d t = world.TorsoPose();
-  const Eigen::Quaterniond q(t.linear());
-  TrajectoryFrame f{};
-  f.t_s = world.time_s();
-  for (int i = 0; i < 3; ++i) f.position_m[i] = t.translation()[i];
-  f.orientation_wxyz[0] = q.w();
-  f.orientation_wxyz[1] = q.x();
-  f.orientation_wxyz[2] = q.y();
-  f.orientation_wxyz[3] = q.z();
-  f.joint_angles_rad = world.JointAngles();
-  out.frames.push_back(f);
-}
-
-}  // namespace
-
-TrialResult EvaluateGait(const SimModel& model, const gait::Genome& genome,
-                         const TrialOptions& options, Trajectory* record) {
+TrialResult EvaluateGait(const SimModel& model, const gait::Genome& genome, const TrialOptions& options,
+                         Trajectory* record) {
   Validate(options);
-  gait::Validate(genome);
-  const double dt = options.physics.time_step_s;
-  const long long steps_per_tick =
-      std::max(1LL, StepsFor(1.0 / options.servo.control_rate_hz, dt));
-  const long long steps_per_frame = std::max(1LL, StepsFor(1.0 / options.record_rate_hz, dt));
-  const double tick_s = static_cast<double>(steps_per_tick) * dt;
-
-  PhysicsWorld world(model, options.physics, options.servo);
-  gait::LegTargets neutral = gait::NeutralPosture();
-  if (options.start_noise_deg > 0.0) {
-    std::mt19937_64 rng(options.seed);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (double& q : neutral) q += u(rng) * options.start_noise_deg * std::numbers::pi / 180.0;
-  }
-  world.Place(neutral);
-  if (record) {
-    record->rate_hz = 1.0 / (static_cast<double>(steps_per_frame) * dt);
-    record->frames.clear();
-    Record(world, *record);
-  }
-
-  TrialResult result;
-  const FallLimits limits{options.fall_torso_height_m,
-                          options.fall_tilt_deg * std::numbers::pi / 180.0};
-  long long step = 0;
-  auto advance = [&] {
-    world.Step();
-    ++step;
-    if (record && step % steps_per_frame == 0) Record(world, *record);
-  };
-
-  // 1. Settle.
-  const long long settle_steps = StepsFor(options.settle_s, dt);
-  for (long long i = 0; i < settle_steps; ++i) advance();
-  const TorsoSample after_settle = world.Torso(0.0);
-  if (after_settle.z_m < limits.min_torso_height_m || after_settle.tilt_rad > limits.max_tilt_rad) {
-    result.fell_during_settle = true;
-  }
-  if (record) record->gait_start_s = world.time_s();
-
-  // 2. Gait.
-  const gait::GaitPattern pattern = gait::MakePattern(genome);
-  IndicatorAccumulator acc(limits);
-  acc.Add(after_settle);
-  ArtefactAccumulator artefacts;
-  auto sample_soles = [&](double t) {
-    const auto soles = world.Soles();
-    SoleSample s[2];
-    for (int k = 0; k < 2; ++k) {
-      for (std::size_t c = 0; c < 4; ++c) {
-        s[k].x_m[c] = soles[static_cast<std::size_t>(k)].corners_m[c].x();
-        s[k].y_m[c] = soles[static_cast<std::size_t>(k)].corners_m[c].y();
-        s[k].z_m[c] = soles[static_cast<std::size_t>(k)].corners_m[c].z();
-      }
-    }
-    artefacts.Add(t, s[0], s[1]);
-  };
-  sample_soles(0.0);
-  const auto& push = options.physics;
-  const long long ticks = std::max(1LL, StepsFor(options.duration_s, tick_s));
-  for (long long k = 0; k < ticks && !acc.fallen(); ++k) {
-    const double t_gait = static_cast<double>(k) * tick_s;
-    world.SetTargets(gait::BlendedTargets(pattern, t_gait, options.blend_s));
-    // A push is an impulse spread over the one control tick that contains push_time_s.
-    const bool pushing = push.push_impulse_n_s > 0.0 && push.push_time_s >= t_gait && push.push_time_s < t_gait + tick_s;
-    const double f = pushing ? push.push_impulse_n_s / tick_s : 0.0;
-    world.SetTorsoForce(f * std::cos(push.push_direction_rad), f * std::sin(push.push_direction_rad));
-    for (long long s = 0; s < steps_per_tick; ++s) advance();
-    acc.Add(world.Torso(static_cast<double>(k + 1) * tick_s));
-    sample_soles(static_cast<double>(k + 1) * tick_s);
-  }
-
-  result.indicators = acc.Finish();
-  artefacts.Finish(result.indicators);
-  result.fitness = Fitness(result.indicators, options.fitness, options.duration_s);
-  result.sim_time_s = world.time_s();
-  result.physics_steps = step;
-  return result;
+  auto engine = MakeEngine(options.engine, model, options.physics, options.servo);
+  return RunTrial(*engine, genome, options, record);
 }
 
 }  // namespace evogait::sim

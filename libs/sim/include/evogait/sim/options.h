@@ -50,7 +50,14 @@ struct FitnessOptions {
   double slip_weight = 0.0;            // divides by (1 + slip_weight * foot slip / speed)
 };
 
+// The physics engine a trial runs on: Bullet (the project's simulator) or MuJoCo (the second
+// engine that judges gaits; docs/crosscheck.md). Same robot, servo law, trial and indicators.
+enum class EngineKind { kBullet, kMujoco };
+std::string_view ToString(EngineKind e);
+EngineKind EngineKindFromString(std::string_view s, std::string_view path);
+
 struct TrialOptions {
+  EngineKind engine = EngineKind::kBullet;
   double duration_s = 10.0;           // gait time, after the settle phase
   double settle_s = 1.0;              // standing in the neutral posture before the gait starts
   double blend_s = 1.0;               // gait time over which targets blend from neutral to the gait

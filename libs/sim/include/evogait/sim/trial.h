@@ -1,4 +1,5 @@
-// One walking trial of one genome, on simulated time only:
+// One walking trial of one genome, on simulated time only, on the engine options.engine names
+// (Bullet or MuJoCo; the timeline is trial_loop.h's, the same for both):
 //   1. place the robot in the neutral posture (cpg.h) on flat ground and let it settle for
 //      settle_s with the servos holding that posture;
 //   2. run the gait for duration_s: at every control tick the CPG gives new targets (blended from

@@ -1,0 +1,33 @@
+// A gait judged by both engines: the same genome and trial options run in Bullet and in
+// MuJoCo (the same robot model, servo law, timeline and indicators), and how far they agree.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "evogait/gait/genome.h"
+#include "evogait/sim/options.h"
+#include "evogait/sim/sim_model.h"
+#include "evogait/sim/trial_result.h"
+
+namespace evogait::sim {
+
+struct Agreement {
+  bool same_outcome = false;                 // both walked the whole trial, or both fell
+  std::optional<double> speed_ratio;         // mujoco / bullet; none when Bullet's speed is 0
+  double lateral_deviation_difference_m = 0; // mujoco - bullet
+  double torso_path_rms_m = 0;               // RMS horizontal distance of the two torso paths,
+                                             // sample by sample while both run
+};
+
+struct CrosscheckResult {
+  TrialResult bullet, mujoco;
+  Agreement agreement;
+};
+
+// options.engine is ignored: both engines run.
+CrosscheckResult Crosscheck(const SimModel& model, const gait::Genome& genome, const TrialOptions& options);
+// {"bullet": {indicators}, "mujoco": {indicators}, "agreement": {...}}
+nlohmann::json ToJson(const CrosscheckResult& c);
+
+}  // namespace evogait::sim

@@ -1,0 +1,60 @@
+// One trial's mutable physics state, behind one interface that every physics engine implements
+// (Bullet: physics_world.h; MuJoCo: libs/mujoco). The trial timeline, the servo law and the
+// indicators are engine-neutral (trial_loop.h, servo.h, indicators.h); an engine only places
+// the robot, holds the servo targets, steps, and reports the torso, the joints and the soles.
+//
+// A step is: actuate (the servo law of servo.h, from the held targets) -> physics (one step of
+// exactly time_step_s). Targets are set by the caller at the control rate.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <optional>
+#include <string_view>
+
+#include "evogait/gait/cpg.h"
+#include "evogait/sim/indicators.h"
+#include "evogait/sim/options.h"
+
+namespace evogait::sim {
+
+class SimModel;
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  // Puts the robot at rest in the given leg posture, torso upright at the origin facing +x,
+  // with the lowest sole corner touching the ground (PlacementHeight). Sets the targets to it.
+  virtual void Place(const gait::LegTargets& posture_rad) = 0;
+  // Holds these targets (clipped to the joint limits) until the next call.
+  virtual void SetTargets(const gait::LegTargets& targets_rad) = 0;
+  virtual void Step() = 0;
+  virtual double time_s() const = 0;
+  // World pose of the torso link frame.
+  virtual Eigen::Isometry3d TorsoPose() const = 0;
+  // Actuated joint angles, indexed by LegJoint (held joints report 0).
+  virtual gait::LegTargets JointAngles() const = 0;
+  // The four bottom corners of each sole in the world: left, right.
+  struct SoleState {
+    std::array<Eigen::Vector3d, 4> corners_m;
+  };
+  virtual std::array<SoleState, 2> Soles() const = 0;
+  // A horizontal force (N, world frame) on the torso during the following steps until changed.
+  virtual void SetTorsoForce(double fx_n, double fy_n) = 0;
+
+  // The torso sample for the indicators: ground position, height and tilt.
+  TorsoSample Torso(double gait_time_s) const;
+  // Lowest sole corner height of both feet (m).
+  double LowestSoleCornerZ() const;
+};
+
+// The engine `kind` for one trial of `model` with these options.
+std::unique_ptr<Engine> MakeEngine(EngineKind kind, const SimModel& model, const PhysicsOptions& physics,
+                                   const ServoOptions& servo);
+
+// Height of the torso frame that puts the lowest sole corner on the ground, for the torso
+// upright at the origin and these joint angles (one per body; the base's entry is ignored).
+double PlacementHeight(const SimModel& model, const std::vector<double>& joint_angles_rad);
+
+}  // namespace evogait::sim
