@@ -15,6 +15,7 @@ add_library(evogait_sim_core
   src/servo.cpp
   src/engine.cpp
   src/trial_loop.cpp
+  src/agreement.cpp
 )
 target_include_directories(evogait_sim_core PUBLIC include)
 target_link_libraries(evogait_sim_core PUBLIC evogait_gait evogait_robot)

@@ -19,6 +19,7 @@
 #include "evogait/common/json_fields.h"
 #include "evogait/experiment/experiment_config.h"
 #include "evogait/experiment/runner.h"
+#include "evogait/sim/crosscheck.h"
 #include "evogait/sim/trial_json.h"
 #include "evogait/store/store.h"
 #include "http.h"
@@ -93,7 +94,9 @@ struct Gateway::Impl {
         &Impl::Evaluations);
     add("GET", "/experiments/" + id + "/best", "/experiments/{id}/best", &Impl::Best);
     add("POST", "/evaluations", "/evaluations", &Impl::Evaluate);
+    add("GET", "/evaluations/" + id, "/evaluations/{id}", &Impl::GetEvaluation);
     add("GET", "/evaluations/" + id + "/export", "/evaluations/{id}/export", &Impl::Export);
+    add("POST", "/evaluations/" + id + "/crosscheck", "/evaluations/{id}/crosscheck", &Impl::CrosscheckEvaluation);
     add("GET", "/workers", "/workers", &Impl::Workers);
     add("GET", "/healthz", "/healthz", &Impl::Healthz);
     add("GET", "/metrics", "/metrics", &Impl::Metrics);
@@ -332,7 +335,11 @@ struct Gateway::Impl {
     RequireExperiment(*s, id);
     const auto best = s->Best(id);
     if (!best) throw HttpError(404, "experiment " + std::to_string(id) + " has no evaluations yet");
-    SendJson(res, 200, experiment::EvaluationToJson(*best));
+    json j = experiment::EvaluationToJson(*best);
+    json checks = json::array();
+    for (const auto& c : s->Crosschecks(best->id)) checks.push_back(CrosscheckToJson(c));
+    j["crosschecks"] = checks;
+    SendJson(res, 200, j);
   }
 
   // ---- Single evaluations and workers ----
@@ -340,11 +347,16 @@ struct Gateway::Impl {
   void Evaluate(const httplib::Request& req, httplib::Response& res, const Args&) {
     const QueryParams q(req, {});
     const json body = JsonBody(req);
-    RequireObjectWithKeys(body, "", {"genome", "trial", "record"});
+    RequireObjectWithKeys(body, "", {"genome", "trial", "record", "engine"});
     if (!body.contains("genome")) ThrowInvalid("genome: missing field");
     const gait::Genome genome = gait::GenomeFromJson(body["genome"], "genome");
     sim::TrialOptions trial;
     if (body.contains("trial")) trial = sim::TrialOptionsFromJson(body["trial"], "trial");
+    if (body.contains("engine")) {
+      std::string engine;
+      ReadOptionalString(body, "engine", "", engine);
+      trial.engine = sim::EngineKindFromString(engine, "engine");
+    }
     if (trial.duration_s > experiment::kMaxTrialDurationS)
       ThrowInvalid("trial.duration_s: at most " + FormatNumber(experiment::kMaxTrialDurationS) + " s per trial");
     bool record = false;
@@ -353,11 +365,82 @@ struct Gateway::Impl {
     // The farm's errors (and a worker's refusal, with its own code) map through HttpStatus().
     const FarmEvaluation out = farm.Evaluate(genome, trial, record, options.evaluation_timeout_s);
     json j = {{"indicators", sim::ToJson(out.result)},
+              {"engine", sim::ToString(trial.engine)},
               {"fitness", out.result.fitness},
               {"worker", out.worker},
               {"wall_time_s", out.wall_time_s}};
     if (out.trajectory) j["trajectory"] = *out.trajectory;
     SendJson(res, 200, j);
+  }
+
+  // The trial options a stored evaluation was judged with (its experiment's, with its seed).
+  sim::TrialOptions StoredTrialOptions(const store::Store& s, const store::EvaluationRow& row) {
+    const auto experiment = RequireExperiment(s, row.experiment_id);
+    const auto config = experiment::ExperimentConfigFromJson(ParseJson(experiment.config_json, "stored configuration"));
+    sim::TrialOptions o = config.trial;
+    o.seed = experiment::TrialSeed(config.seed, row.generation, row.individual);
+    return o;
+  }
+
+  static json CrosscheckToJson(const store::CrosscheckRow& c) {
+    return {{"id", c.id},
+            {"evaluation_id", c.evaluation_id},
+            {"bullet", ParseJson(c.bullet_json, "crosscheck")},
+            {"mujoco", ParseJson(c.mujoco_json, "crosscheck")},
+            {"agreement", ParseJson(c.agreement_json, "crosscheck")},
+            {"created_at", c.created_at}};
+  }
+
+  // One stored evaluation with its crosschecks.
+  void GetEvaluation(const httplib::Request& req, httplib::Response& res, const Args& args) {
+    const QueryParams q(req, {});
+    const std::int64_t id = ParseId(args[0]);
+    auto s = pool.Acquire();
+    const auto row = s->GetEvaluation(id);
+    if (!row) throw HttpError(404, "evaluation " + std::to_string(id) + " does not exist");
+    json j = experiment::EvaluationToJson(*row);
+    j["experiment_id"] = row->experiment_id;
+    json checks = json::array();
+    for (const auto& c : s->Crosschecks(id)) checks.push_back(CrosscheckToJson(c));
+    j["crosschecks"] = checks;
+    SendJson(res, 200, j);
+  }
+
+  // A stored evaluation judged by both engines on the farm: its genome and trial options (the
+  // nominal trial of a robust experiment), once in Bullet and once in MuJoCo, both recorded so
+  // that the torso paths can be compared; the result is stored with the evaluation.
+  void CrosscheckEvaluation(const httplib::Request& req, httplib::Response& res, const Args& args) {
+    const QueryParams q(req, {});
+    const std::int64_t id = ParseId(args[0]);
+    gait::Genome genome;
+    sim::TrialOptions trial;
+    {
+      auto s = pool.Acquire();
+      const auto row = s->GetEvaluation(id);
+      if (!row) throw HttpError(404, "evaluation " + std::to_string(id) + " does not exist");
+      genome = gait::FromVector(row->genes);
+      trial = StoredTrialOptions(*s, *row);
+    }
+    FarmEvaluation runs[2];
+    sim::Trajectory paths[2];
+    for (int k = 0; k < 2; ++k) {
+      trial.engine = k == 0 ? sim::EngineKind::kBullet : sim::EngineKind::kMujoco;
+      runs[k] = farm.Evaluate(genome, trial, true, options.evaluation_timeout_s);
+      if (!runs[k].trajectory) throw Error(ErrorCode::kInternal, "crosscheck: the worker returned no trajectory");
+      paths[k] = sim::TrajectoryFromJson(*runs[k].trajectory, "trajectory");
+    }
+    const sim::Agreement agreement = sim::Compare(runs[0].result, paths[0], runs[1].result, paths[1]);
+    store::CrosscheckRow row;
+    row.evaluation_id = id;
+    row.bullet_json = sim::ToJson(runs[0].result).dump();
+    row.mujoco_json = sim::ToJson(runs[1].result).dump();
+    row.agreement_json = sim::ToJson(agreement).dump();
+    auto s = pool.Acquire();
+    row.id = s->InsertCrosscheck(row);
+    const auto stored = s->Crosschecks(id);
+    const std::string location = "/api/v1/evaluations/" + std::to_string(id);
+    res.set_header("Location", location);
+    SendJson(res, 201, CrosscheckToJson(stored.back()));
   }
 
   // A stored evaluation's gait for a real Nao (docs/api.md).

@@ -721,7 +721,9 @@ TEST_F(GatewayTest, OpenApiDescribesEveryRoute) {
       {"/experiments/{id}/evaluations", "get"},
       {"/experiments/{id}/best", "get"},
       {"/evaluations", "post"},
+      {"/evaluations/{id}", "get"},
       {"/evaluations/{id}/export", "get"},
+      {"/evaluations/{id}/crosscheck", "post"},
       {"/workers", "get"},
       {"/healthz", "get"},
       {"/metrics", "get"},
@@ -731,7 +733,7 @@ TEST_F(GatewayTest, OpenApiDescribesEveryRoute) {
     ASSERT_TRUE(doc["paths"][path].contains(method)) << method << " " << path;
     EXPECT_TRUE(doc["paths"][path][method].contains("responses")) << method << " " << path;
   }
-  EXPECT_EQ(doc["paths"].size(), 12u);
+  EXPECT_EQ(doc["paths"].size(), 14u);
   std::function<void(const json&)> check_refs = [&](const json& j) {
     if (j.is_object()) {
       if (j.contains("$ref")) {
@@ -1140,6 +1142,55 @@ TEST_F(GatewayTest, ExportsAStoredEvaluation) {
   ExpectJsonError(Get("/api/v1/evaluations/999999/export"), 404, "evaluation 999999");
   ExpectJsonError(Get(base + "?format=pdf"), 400, "format");
   ExpectJsonError(Get(base + "?rate_hz=0"), 400, "rate_hz");
+}
+
+// A stored evaluation cross-checked on the farm: both engines' indicators (Bullet's equal to a
+// direct trial with the stored options), stored, and shown with the evaluation and as the best.
+TEST_F(GatewayTest, CrosscheckIsStoredAndShown) {
+  json config = SmallExperiment("checked");
+  config["trial"] = {{"duration_s", 1}};
+  const auto id = Insert(config, "running");
+  Db()->InsertEvaluation(Row(id, 0, 0, 0.5));
+  const auto row = Db()->GenerationEvaluations(id, 0).at(0);
+  const std::string before = Snapshot(db_path_);
+  ExpectJsonError(Post("/api/v1/evaluations/999999/crosscheck", json::object()), 404, "evaluation 999999");
+  EXPECT_EQ(Snapshot(db_path_), before);
+
+  const auto r = Call("POST", "/api/v1/evaluations/" + std::to_string(row.id) + "/crosscheck", "", "");
+  ASSERT_EQ(r.status, 201) << r.body;
+  const json c = r.Json();
+  EXPECT_EQ(c["evaluation_id"], row.id);
+  sim::TrialOptions o = experiment::ExperimentConfigFromJson(config).trial;
+  o.seed = experiment::TrialSeed(11, 0, 0);
+  const auto direct = sim::EvaluateGait(*Nao(), gait::FromVector(row.genes), o);
+  EXPECT_EQ(c["bullet"]["distance_m"].get<double>(), direct.indicators.distance_m);
+  EXPECT_EQ(c["bullet"]["physics_steps"].get<long long>(), direct.physics_steps);
+  o.engine = sim::EngineKind::kMujoco;
+  const auto in_mujoco = sim::EvaluateGait(*Nao(), gait::FromVector(row.genes), o);
+  EXPECT_EQ(c["mujoco"]["distance_m"].get<double>(), in_mujoco.indicators.distance_m);
+  EXPECT_EQ(c["agreement"]["same_outcome"], direct.indicators.fell == in_mujoco.indicators.fell);
+  EXPECT_TRUE(c["agreement"]["torso_path_rms_m"].is_number());
+
+  const json shown = Get("/api/v1/evaluations/" + std::to_string(row.id)).Json();
+  ASSERT_EQ(shown["crosschecks"].size(), 1u);
+  EXPECT_EQ(shown["crosschecks"][0]["mujoco"], c["mujoco"]);
+  EXPECT_EQ(shown["experiment_id"], id);
+  EXPECT_EQ(Get("/api/v1/experiments/" + std::to_string(id) + "/best").Json()["crosschecks"].size(), 1u);
+  ExpectJsonError(Get("/api/v1/evaluations/999999"), 404, "evaluation 999999");
+}
+
+// POST /evaluations runs on the engine asked for; an unknown engine is a 400.
+TEST_F(GatewayTest, EvaluateOnEitherEngine) {
+  const json body = {{"genome", WalkingGenome()}, {"trial", {{"duration_s", 0.5}}}, {"engine", "mujoco"}};
+  const auto r = Post("/api/v1/evaluations", body);
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(r.Json()["engine"], "mujoco");
+  sim::TrialOptions o;
+  o.duration_s = 0.5;
+  o.engine = sim::EngineKind::kMujoco;
+  EXPECT_EQ(r.Json()["indicators"]["distance_m"].get<double>(),
+            sim::EvaluateGait(*Nao(), gait::GenomeFromJson(WalkingGenome()), o).indicators.distance_m);
+  ExpectJsonError(Post("/api/v1/evaluations", {{"genome", WalkingGenome()}, {"engine", "ode"}}), 400, "engine");
 }
 
 }  // namespace evogait::gateway

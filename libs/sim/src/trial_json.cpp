@@ -72,4 +72,28 @@ nlohmann::json ToJson(const Trajectory& t) {
           {"frames", frames}};
 }
 
+Trajectory TrajectoryFromJson(const nlohmann::json& j, std::string_view path) {
+  RequireObjectWithKeys(j, path, {"rate_hz", "gait_start_s", "joint_names", "frames"});
+  Trajectory t;
+  t.rate_hz = ReadNumber(j, "rate_hz", path);
+  t.gait_start_s = ReadNumber(j, "gait_start_s", path);
+  const std::string frames_path = JoinPath(path, "frames");
+  if (!j.contains("frames") || !j["frames"].is_array()) ThrowInvalid(frames_path + ": expected an array");
+  for (const auto& f : j["frames"]) {
+    TrajectoryFrame frame{};
+    frame.t_s = ReadNumber(f, "t_s", frames_path);
+    std::vector<double> p, q, a;
+    ReadOptionalNumberArray(f, "position_m", frames_path, p);
+    ReadOptionalNumberArray(f, "orientation_wxyz", frames_path, q);
+    ReadOptionalNumberArray(f, "joint_angles_rad", frames_path, a);
+    if (p.size() != 3 || q.size() != 4 || a.size() != gait::kLegJointCount)
+      ThrowInvalid(frames_path + ": a frame needs position_m[3], orientation_wxyz[4] and joint_angles_rad[12]");
+    std::copy(p.begin(), p.end(), frame.position_m);
+    std::copy(q.begin(), q.end(), frame.orientation_wxyz);
+    std::copy(a.begin(), a.end(), frame.joint_angles_rad.begin());
+    t.frames.push_back(frame);
+  }
+  return t;
+}
+
 }  // namespace evogait::sim

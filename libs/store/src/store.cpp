@@ -444,6 +444,25 @@ std::optional<EvaluationRow> Store::GetEvaluation(std::int64_t evaluation_id) co
   return ReadEvaluation(s);
 }
 
+std::int64_t Store::InsertCrosscheck(const CrosscheckRow& r) {
+  if (!GetEvaluation(r.evaluation_id))
+    throw Error(ErrorCode::kNotFound, "evaluation " + std::to_string(r.evaluation_id) + " does not exist");
+  Stmt s(impl_->db, "INSERT INTO crosschecks (evaluation_id, bullet, mujoco, agreement) VALUES (?, ?, ?, ?)");
+  s.Bind(1, r.evaluation_id).Bind(2, r.bullet_json).Bind(3, r.mujoco_json).Bind(4, r.agreement_json);
+  s.Step();
+  return sqlite3_last_insert_rowid(impl_->db);
+}
+
+std::vector<CrosscheckRow> Store::Crosschecks(std::int64_t evaluation_id) const {
+  Stmt s(impl_->db,
+         "SELECT id, evaluation_id, bullet, mujoco, agreement, created_at FROM crosschecks WHERE evaluation_id = ? "
+         "ORDER BY id");
+  s.Bind(1, evaluation_id);
+  std::vector<CrosscheckRow> out;
+  while (s.Step()) out.push_back({s.Int(0), s.Int(1), s.Text(2), s.Text(3), s.Text(4), s.Text(5)});
+  return out;
+}
+
 void Store::InsertGeneration(const GenerationRow& r) {
   Stmt s(impl_->db,
          "INSERT OR IGNORE INTO generations (experiment_id, generation, best_fitness, mean_fitness, "

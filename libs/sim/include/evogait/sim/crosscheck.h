@@ -25,6 +25,12 @@ struct CrosscheckResult {
   Agreement agreement;
 };
 
+// The agreement of two outcomes of the same trial, Bullet's and MuJoCo's, with their recorded
+// torso paths (the trajectories of trial.h, sampled alike). Pure.
+Agreement Compare(const TrialResult& bullet, const Trajectory& bullet_path, const TrialResult& mujoco,
+                  const Trajectory& mujoco_path);
+nlohmann::json ToJson(const Agreement& a);
+
 // options.engine is ignored: both engines run.
 CrosscheckResult Crosscheck(const SimModel& model, const gait::Genome& genome, const TrialOptions& options);
 // {"bullet": {indicators}, "mujoco": {indicators}, "agreement": {...}}

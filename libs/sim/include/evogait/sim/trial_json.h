@@ -16,5 +16,7 @@ TrialResult TrialResultFromJson(const nlohmann::json& j, std::string_view path);
 // {"rate_hz", "gait_start_s", "joint_names": [...], "frames": [{"t_s", "position_m": [x,y,z],
 //  "orientation_wxyz": [...], "joint_angles_rad": [...]}]}
 nlohmann::json ToJson(const Trajectory& t);
+// The inverse (throws Error(kInvalidArgument) naming the field).
+Trajectory TrajectoryFromJson(const nlohmann::json& j, std::string_view path);
 
 }  // namespace evogait::sim

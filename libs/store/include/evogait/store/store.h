@@ -70,6 +70,13 @@ struct GenerationRow {
   std::string finished_at;
 };
 
+struct CrosscheckRow {
+  std::int64_t id = 0;
+  std::int64_t evaluation_id = 0;
+  std::string bullet_json, mujoco_json, agreement_json;
+  std::string created_at;
+};
+
 struct EvaluationQuery {
   std::optional<int> generation;
   std::optional<bool> fell;
@@ -133,6 +140,12 @@ class Store {
   double RecentEvaluationRate(std::int64_t experiment_id, double window_s, int max_rows) const;
   std::optional<EvaluationRow> Best(std::int64_t experiment_id) const;
   std::optional<EvaluationRow> GetEvaluation(std::int64_t evaluation_id) const;
+
+  // Stores a crosscheck of an evaluation; returns its id. Error(kNotFound) for a missing
+  // evaluation.
+  std::int64_t InsertCrosscheck(const CrosscheckRow& row);
+  // An evaluation's crosschecks, oldest first.
+  std::vector<CrosscheckRow> Crosschecks(std::int64_t evaluation_id) const;
 
   // Inserts or keeps the existing row (idempotent on resume).
   void InsertGeneration(const GenerationRow& row);
