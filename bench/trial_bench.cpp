@@ -101,6 +101,14 @@ void BM_ControllerOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_ControllerOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The same default walking trial in MuJoCo, the second engine (same model, servo law, timeline).
+void BM_WalkingTrialMujoco(benchmark::State& state) {
+  TrialOptions o;
+  o.engine = evogait::sim::EngineKind::kMujoco;
+  RunTrials(state, "walking.json", o);
+}
+BENCHMARK(BM_WalkingTrialMujoco)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_StandingTrial(benchmark::State& state) { RunTrials(state, "standing.json", TrialOptions{}); }
 BENCHMARK(BM_StandingTrial)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -51,6 +51,7 @@ def trial_table(path, machine):
     out += line("walking trial", "BM_WalkingTrial/step_ms:2/iterations:20/real_time", "2 ms", 20)
     out += line("walking trial", "BM_WalkingTrial/step_ms:1/iterations:10/real_time", "1 ms", 10)
     out += line("standing trial (both feet flat)", "BM_StandingTrial/real_time", "2 ms", 10)
+    out += line("walking trial, default, **in MuJoCo**", "BM_WalkingTrialMujoco/real_time", "2 ms", 10)
     out += line("walking trial, 1 thread", "BM_WalkingTrialThreads/real_time/threads:1", "2 ms", 10)
     two = rows.get("BM_WalkingTrialThreads/real_time/threads:2")
     one = rows.get("BM_WalkingTrialThreads/real_time/threads:1")
@@ -58,6 +59,12 @@ def trial_table(path, machine):
         out += line("walking trial, 2 threads (per process)", "BM_WalkingTrialThreads/real_time/threads:2", "2 ms", 10)
     if one and two:
         out += "\nTwo threads give %.2f× the steps/s of one.\n" % (two[0] / one[0])
+    mj = rows.get("BM_WalkingTrialMujoco/real_time")
+    bw = rows.get("BM_WalkingTrial/step_ms:2/iterations:10/real_time")
+    if mj and bw:
+        out += ("\nThe same walking trial steps %.2f× as fast in Bullet as in MuJoCo (Bullet / MuJoCo "
+                "steps per second; the MuJoCo robot walks a little differently, so the two trials are "
+                "alike but not the same motion).\n" % (bw[0] / mj[0]))
     ctrl = rows.get("BM_ControllerOnly/real_time")
     walk = rows.get("BM_WalkingTrial/step_ms:2/iterations:10/real_time")
     if ctrl and walk:
