@@ -373,6 +373,16 @@ total=$(curl -sf "$api/experiments/$id/evaluations?limit=100" | tee "$ctx/.evalu
 log "API: $total evaluations stored, by worker: $(jq -c '[.evaluations[].worker] | group_by(.) | map({(.[0]): length}) | add' "$ctx/.evaluations")"
 log "best: $(curl -sf "$api/experiments/$id/best" | jq -c '{id, fitness, speed_mps: .indicators.speed_mps, fell: .indicators.fell}')"
 
+# The best evaluation judged in both engines by a simulator container (MuJoCo is in its image),
+# stored and shown with the evaluation.
+best_id=$(curl -sf "$api/experiments/$id/best" | jq -r .id)
+code=$(curl -s -o "$ctx/.crosscheck" -w '%{http_code}' -X POST "$api/evaluations/$best_id/crosscheck" \
+  -H "Authorization: Bearer $token")
+[ "$code" = 201 ] || fail "POST /evaluations/$best_id/crosscheck answered $code: $(cat "$ctx/.crosscheck")"
+log "crosscheck of evaluation $best_id: $(jq -c '{bullet_speed: .bullet.speed_mps, mujoco_speed: .mujoco.speed_mps, agreement}' "$ctx/.crosscheck")"
+shown=$(curl -sf "$api/evaluations/$best_id" | jq '.crosschecks | length')
+[ "$shown" = 1 ] || fail "GET /evaluations/$best_id shows $shown crosschecks, expected 1"
+
 mountpoint=$(docker volume inspect -f '{{.Mountpoint}}' "$volume" 2>/dev/null || true)
 if command -v sqlite3 >/dev/null && [ -r "$mountpoint/results.sqlite" ]; then
   rows=$(sqlite3 "file:$mountpoint/results.sqlite?mode=ro" "SELECT COUNT(*) FROM evaluations WHERE experiment_id = $id")
@@ -400,5 +410,5 @@ users=$(for c in $(compose ps -q); do docker exec "$c" id -un; done | sort | uni
 log "gateway container: $health; users in the containers: $users"
 [[ $users != *root* ]] || fail "a container runs as root"
 
-log "PASS: images built, stack up on $network networking (DDS: ${dds%%[ ,]*}), experiment $id completed with 12 stored evaluations"
+log "PASS: images built, stack up on $network networking (DDS: ${dds%%[ ,]*}), experiment $id completed with 12 stored evaluations, its best cross-checked in MuJoCo"
 exit 0
