@@ -199,6 +199,7 @@ void EvolutionApp::OnResult(const void* p) {
   a.outcome.wall_time_s = r.wall_time_s();
   a.outcome.worker = r.worker_id();
   a.outcome.conditions_json = r.conditions_json();
+  a.outcome.trajectory_json = r.trajectory_json();
   {
     std::lock_guard<std::mutex> lock(run->mutex);
     run->inbox.push_back(std::move(a));
@@ -325,8 +326,8 @@ void EvolutionApp::Dispatch() {
     r.individual(a.task.individual);
     r.genes(dds::ToMsg(job.genome));
     r.trial_options_json(sim::ToJson(job.options).dump());
-    r.record(false);
-    if (job.robust.conditions > 0) r.robust_options_json(sim::ToJson(job.robust).dump());
+    r.record(job.record);
+    if (job.robust.conditions > 0 && !job.record) r.robust_options_json(sim::ToJson(job.robust).dump());
     if (!dds_->requests.Write(r)) spdlog::warn("could not send request {}", a.request_id);
   }
 }

@@ -1,5 +1,6 @@
 #include "evogait/experiment/runner.h"
 #include "evogait/local_evaluator/local_evaluator.h"
+#include "evogait/sim/trial.h"
 
 #include <gtest/gtest.h>
 
@@ -211,6 +212,45 @@ TEST(Runner, SummaryHasTheBest) {
   EXPECT_EQ(j["evaluations"], 18);
   EXPECT_EQ(j["best"]["fitness"].get<double>(), s->Best(id)->result.fitness);
   EXPECT_TRUE(j["best"]["genome"].contains("swing_amplitude"));
+}
+
+// With crosscheck_top, the best distinct genomes are judged in both engines when the experiment
+// completes: Bullet's half equals the stored evaluation bit for bit (same options and seed),
+// MuJoCo's is a real MuJoCo trial, and running the experiment again adds none twice.
+TEST(Runner, CrosscheckTopJudgesTheBestInBothEngines) {
+  TempDir dir;
+  auto s = store::Store::Open(dir.File("x.sqlite"));
+  auto c = Small("ga");
+  c.crosscheck_top = 2;
+  const auto id = Submit(*s, c);
+  LocalEvaluator ev(Nao(), 2, "test");
+  ASSERT_EQ(RunExperiment(*s, id, ev), RunOutcome::kCompleted);
+  store::EvaluationQuery q;
+  q.order_by = "fitness";
+  q.descending = true;
+  q.limit = 100;
+  int checked = 0;
+  for (const auto& row : s->Evaluations(id, q)) {
+    const auto checks = s->Crosschecks(row.id);
+    if (checks.empty()) continue;
+    ++checked;
+    ASSERT_EQ(checks.size(), 1u);
+    const auto bullet = nlohmann::json::parse(checks[0].bullet_json);
+    EXPECT_EQ(bullet["distance_m"].get<double>(), row.result.indicators.distance_m);
+    EXPECT_EQ(bullet["fitness"].get<double>(), row.result.fitness);
+    sim::TrialOptions o = c.trial;
+    o.seed = TrialSeed(c.seed, row.generation, row.individual);
+    o.engine = sim::EngineKind::kMujoco;
+    const auto mujoco = sim::EvaluateGait(*Nao(), gait::FromVector(row.genes), o);
+    EXPECT_EQ(nlohmann::json::parse(checks[0].mujoco_json)["distance_m"].get<double>(), mujoco.indicators.distance_m);
+    EXPECT_TRUE(nlohmann::json::parse(checks[0].agreement_json).contains("torso_path_rms_m"));
+  }
+  EXPECT_EQ(checked, 2);
+  EXPECT_EQ(s->GetExperiment(id)->status, store::ExperimentStatus::kCompleted);
+  EXPECT_EQ(RunExperiment(*s, id, ev), RunOutcome::kCompleted);  // nothing more to do
+  int after = 0;
+  for (const auto& row : s->Evaluations(id, q)) after += static_cast<int>(s->Crosschecks(row.id).size());
+  EXPECT_EQ(after, 2);
 }
 
 }  // namespace evogait::experiment

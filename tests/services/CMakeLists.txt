@@ -17,3 +17,5 @@ add_dependencies(dds_failure_tests evogait-evolution evogait-simulator evogait-g
 evogait_add_test(layering_tests SOURCES layering_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(layering_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")
 add_dependencies(layering_tests evogait-simulator evogait-gateway evogait-evolution)
+# GCC 12's false -Wrestrict inside std::string's operator+ (GCC bug 105329), as in tests/gateway.
+set_source_files_properties(distributed_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)

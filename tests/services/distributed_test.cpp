@@ -74,7 +74,8 @@ class Distributed : public ServiceTest {
 
 // Two simulator processes share a whole experiment; the result equals the in-process runner's.
 TEST_F(Distributed, TwoWorkersRunAnExperimentLikeTheLocalRunner) {
-  const auto c = Config(8, 4);
+  auto c = Config(8, 4);
+  c.crosscheck_top = 1;  // and the best is judged in MuJoCo on the farm when it completes
   const auto id = Submit(c);
   ServiceProcess evolution("evogait-evolution", {"--db", db_, "--poll", "0.2"}, Log("evolution"));
   ServiceProcess a("evogait-simulator", {"--threads", "1", "--id", "worker-a"}, Log("a"));
@@ -92,6 +93,10 @@ TEST_F(Distributed, TwoWorkersRunAnExperimentLikeTheLocalRunner) {
   const auto ref = Reference(c);
   EXPECT_EQ(best["genome"], ref["genome"]);
   EXPECT_EQ(best["fitness"], ref["fitness"]);
+  const auto checks = s->Crosschecks(best["id"].get<std::int64_t>());
+  ASSERT_EQ(checks.size(), 1u);
+  EXPECT_EQ(nlohmann::json::parse(checks[0].bullet_json)["fitness"], best["fitness"]);
+  EXPECT_TRUE(nlohmann::json::parse(checks[0].mujoco_json).contains("foot_slip_mps"));
 }
 
 // A simulator killed with SIGKILL mid-run: its trials go to the other worker and the experiment

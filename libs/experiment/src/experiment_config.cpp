@@ -48,6 +48,7 @@ void Validate(const ExperimentConfig& c) {
   if (c.initial != "uniform" && c.initial != "stance")
     ThrowInvalid("initial: \"" + c.initial + "\" is not one of uniform, stance");
   if (!(c.initial_spread > 0.0 && c.initial_spread <= 1.0)) ThrowInvalid("initial_spread: must be in (0, 1]");
+  if (c.crosscheck_top < 0 || c.crosscheck_top > 20) ThrowInvalid("crosscheck_top: must be in [0, 20]");
   // The optimisers' validators name their fields with the section ("ga.elitism", ...).
   if (c.algorithm == "ga") c.ga.Validate(c.population_size);
   if (c.algorithm == "cmaes") {
@@ -83,7 +84,7 @@ ExperimentConfig ExperimentConfigFromJson(const nlohmann::json& j) {
   RequireObjectWithKeys(j, "",
                         {"name", "algorithm", "population_size", "generations", "seed", "ga", "cmaes",
                          "fitness", "trial", "fixed_genes", "snap_to_levels", "initial",
-                         "initial_genomes", "initial_spread", "robust"});
+                         "initial_genomes", "initial_spread", "robust", "crosscheck_top"});
   ExperimentConfig c;
   ReadOptionalString(j, "name", "", c.name);
   ReadOptionalString(j, "algorithm", "", c.algorithm);
@@ -120,6 +121,7 @@ ExperimentConfig ExperimentConfigFromJson(const nlohmann::json& j) {
     for (const auto& item : f.items()) c.fixed_genes[item.key()] = ReadNumber(f, item.key(), "fixed_genes");
   }
   if (j.contains("robust")) c.robust = sim::RobustOptionsFromJson(j["robust"], "robust");
+  c.crosscheck_top = ReadInt(j, "crosscheck_top", "", c.crosscheck_top, 0, 20);
   ReadOptionalBool(j, "snap_to_levels", "", c.snap_to_levels);
   ReadOptionalString(j, "initial", "", c.initial);
   ReadOptionalNumber(j, "initial_spread", "", c.initial_spread);
@@ -161,7 +163,8 @@ nlohmann::json ToJson(const ExperimentConfig& c) {
           {"initial", c.initial},
           {"initial_genomes", genomes},
           {"initial_spread", c.initial_spread},
-          {"robust", sim::ToJson(c.robust)}};
+          {"robust", sim::ToJson(c.robust)},
+          {"crosscheck_top", c.crosscheck_top}};
 }
 
 long long PlannedEvaluations(const ExperimentConfig& c) {

@@ -2,10 +2,13 @@
 
 #include <chrono>
 #include <cstring>
+#include <algorithm>
 #include <map>
+#include <optional>
 
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
+#include "evogait/sim/crosscheck.h"
 #include "evogait/sim/trial_json.h"
 
 namespace evogait::experiment {
@@ -39,6 +42,72 @@ store::EvaluationRow MakeRow(std::int64_t experiment_id, const EvaluationJob& jo
   r.conditions_json = out.conditions_json;
   return r;
 }
+
+namespace {
+
+// The experiment's `crosscheck_top` best distinct genomes that have no crosscheck yet (so a
+// resumed experiment does not repeat them), each run in Bullet and in MuJoCo with its stored
+// trial options and seed, recorded; each pair's agreement is stored with its evaluation.
+// Returns false on a stop request.
+bool CrosscheckTop(store::Store& store, std::int64_t id, const ExperimentConfig& config, Evaluator& evaluator,
+                   const RunHooks& hooks) {
+  store::EvaluationQuery q;
+  q.order_by = "fitness";
+  q.descending = true;
+  q.limit = 50 * config.crosscheck_top;
+  std::vector<store::EvaluationRow> top;
+  std::vector<GeneKey> seen;
+  int already = 0;
+  for (const auto& row : store.Evaluations(id, q)) {
+    if (static_cast<int>(seen.size()) >= config.crosscheck_top) break;
+    if (std::find(seen.begin(), seen.end(), row.genes) != seen.end()) continue;  // a cached copy
+    seen.push_back(row.genes);
+    if (!store.Crosschecks(row.id).empty()) {
+      ++already;
+      continue;
+    }
+    top.push_back(row);
+  }
+  if (top.empty()) return true;
+  std::vector<EvaluationJob> jobs;
+  for (std::size_t i = 0; i < top.size(); ++i) {
+    for (int engine = 0; engine < 2; ++engine) {
+      EvaluationJob job;
+      job.generation = -1;  // not a generation of the search
+      job.individual = static_cast<int>(2 * i) + engine;
+      job.genome = gait::FromVector(top[i].genes);
+      job.options = config.trial;
+      job.options.seed = TrialSeed(config.seed, top[i].generation, top[i].individual);
+      job.options.engine = engine == 0 ? sim::EngineKind::kBullet : sim::EngineKind::kMujoco;
+      job.record = true;
+      jobs.push_back(job);
+    }
+  }
+  std::vector<std::optional<EvaluationOutcome>> outcomes(jobs.size());
+  try {
+    evaluator.Evaluate(jobs, [&](std::size_t j, const EvaluationOutcome& out) {
+      outcomes[j] = out;
+      if (hooks.should_stop && hooks.should_stop()) throw StopRequested{};
+    });
+  } catch (const StopRequested&) {
+    return false;
+  }
+  for (std::size_t i = 0; i < top.size(); ++i) {
+    const auto& b = *outcomes[2 * i];
+    const auto& m = *outcomes[2 * i + 1];
+    const auto bullet_path = sim::TrajectoryFromJson(ParseJson(b.trajectory_json, "trajectory"), "trajectory");
+    const auto mujoco_path = sim::TrajectoryFromJson(ParseJson(m.trajectory_json, "trajectory"), "trajectory");
+    store::CrosscheckRow row;
+    row.evaluation_id = top[i].id;
+    row.bullet_json = sim::ToJson(b.result).dump();
+    row.mujoco_json = sim::ToJson(m.result).dump();
+    row.agreement_json = sim::ToJson(sim::Compare(b.result, bullet_path, m.result, mujoco_path)).dump();
+    store.InsertCrosscheck(row);
+  }
+  return true;
+}
+
+}  // namespace
 
 RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evaluator, const RunHooks& hooks) {
   const auto row = store.GetExperiment(id);
@@ -147,6 +216,7 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
                             static_cast<int>(points.size()), ""});
     report();
   }
+  if (config.crosscheck_top > 0 && !CrosscheckTop(store, id, config, evaluator, hooks)) return RunOutcome::kStopped;
   // A cancel that landed while the last trials finished wins: completed never overwrites it.
   if (!store.Transition(id, {store::ExperimentStatus::kRunning}, store::ExperimentStatus::kCompleted))
     return RunOutcome::kStopped;

@@ -8,6 +8,8 @@
 #include <optional>
 
 #include "evogait/sim/robust.h"
+#include "evogait/sim/trial.h"
+#include "evogait/sim/trial_json.h"
 
 namespace evogait::experiment {
 
@@ -16,9 +18,15 @@ EvaluationOutcome RunJob(const sim::SimModel& model, const EvaluationJob& job,
   EvaluationOutcome out;
   out.worker = worker;
   const auto start = std::chrono::steady_clock::now();
-  const auto e = sim::EvaluateGenome(model, job.genome, job.options, job.robust);
-  out.result = e.summary;
-  if (!e.conditions.empty()) out.conditions_json = e.ConditionsJson().dump();
+  if (job.record) {
+    sim::Trajectory trajectory;
+    out.result = sim::EvaluateGait(model, job.genome, job.options, &trajectory);
+    out.trajectory_json = sim::ToJson(trajectory).dump();
+  } else {
+    const auto e = sim::EvaluateGenome(model, job.genome, job.options, job.robust);
+    out.result = e.summary;
+    if (!e.conditions.empty()) out.conditions_json = e.ConditionsJson().dump();
+  }
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -22,6 +22,7 @@ struct EvaluationJob {
   gait::Genome genome;
   sim::TrialOptions options;
   sim::RobustOptions robust;
+  bool record = false;  // also return the trajectory (one nominal trial; robust is ignored)
 };
 
 struct EvaluationOutcome {
@@ -29,6 +30,7 @@ struct EvaluationOutcome {
   double wall_time_s = 0.0;
   std::string worker;
   std::string conditions_json;  // robust evaluations: every condition's indicators
+  std::string trajectory_json;  // recorded jobs: sim::ToJson(Trajectory)
 };
 
 class Evaluator {

@@ -60,6 +60,9 @@ struct ExperimentConfig {
     return t;
   }();
   sim::RobustOptions robust;  // "robust": {"conditions", "aggregate", "k", "ranges"}
+  // When the experiment completes, its crosscheck_top best genomes are judged in Bullet and in
+  // MuJoCo (docs/crosscheck.md) and the results stored with their evaluations.
+  int crosscheck_top = 0;
 
   // Upper bound of evaluations: population x generations (the grid may have fewer points).
   long long EvaluationsTotal() const;
