@@ -49,7 +49,8 @@ class Engine {
   double LowestSoleCornerZ() const;
 };
 
-// The engine `kind` for one trial of `model` with these options.
+// The engine `kind` for one trial of `model` with these options. Declared with the interface,
+// defined by evogait_sim (libs/sim/src/trial.cpp), which links both backends.
 std::unique_ptr<Engine> MakeEngine(EngineKind kind, const SimModel& model, const PhysicsOptions& physics,
                                    const ServoOptions& servo);
 
