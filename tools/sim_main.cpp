@@ -49,6 +49,12 @@ evogait::gait::Genome LoadGenome(const std::string& path) {
   }
 }
 
+// Trial options from a JSON file, or the defaults when no file is given.
+evogait::sim::TrialOptions LoadOptions(const std::string& path) {
+  if (path.empty()) return {};
+  return evogait::sim::TrialOptionsFromJson(evogait::ParseJson(ReadFile(path, "options"), "options " + path), "trial");
+}
+
 void WriteFile(const std::string& path, const std::string& text) {
   std::ofstream out(path);
   if (!out) throw Error(ErrorCode::kNotFound, "cannot write " + path);
@@ -150,10 +156,7 @@ int main(int argc, char** argv) {
       } else {
         genome = LoadGenome(genome_path);
       }
-      if (!options_path.empty()) {
-        const auto j = evogait::ParseJson(ReadFile(options_path, "options"), "options " + options_path);
-        options = evogait::sim::TrialOptionsFromJson(j, "trial");
-      }
+      if (!options_path.empty()) options = LoadOptions(options_path);
       if (eval->count("--duration") > 0) options.duration_s = duration_s;
       if (eval->count("--seed") > 0) {
         if (seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
@@ -171,10 +174,7 @@ int main(int argc, char** argv) {
     }
     if (*validate) {
       const auto genome = LoadGenome(validate_genome);
-      evogait::sim::TrialOptions options;
-      if (!validate_options.empty())
-        options = evogait::sim::TrialOptionsFromJson(
-            evogait::ParseJson(ReadFile(validate_options, "options"), "options " + validate_options), "trial");
+      evogait::sim::TrialOptions options = LoadOptions(validate_options);
       if (validate_seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
       options.engine = evogait::sim::EngineKindFromString(validate_engine, "--engine");
       auto report = evogait::sim::ValidateGenome(*model, genome, options, evogait::sim::ConditionRanges{},
@@ -185,10 +185,7 @@ int main(int argc, char** argv) {
     }
     if (*cross) {
       const auto genome = LoadGenome(cross_genome);
-      evogait::sim::TrialOptions options;
-      if (!cross_options.empty())
-        options = evogait::sim::TrialOptionsFromJson(
-            evogait::ParseJson(ReadFile(cross_options, "options"), "options " + cross_options), "trial");
+      evogait::sim::TrialOptions options = LoadOptions(cross_options);
       if (cross->count("--duration") > 0) options.duration_s = cross_duration_s;
       if (cross_seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
       options.seed = static_cast<std::uint64_t>(cross_seed);
