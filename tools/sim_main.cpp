@@ -20,6 +20,7 @@
 #include "evogait/common/json_fields.h"
 #include "evogait/export/naoqi_export.h"
 #include "evogait/experiment/experiment_config.h"
+#include "evogait/experiment/runner.h"
 #include "evogait/store/store.h"
 #include "evogait/gait/genome.h"
 #include "evogait/sim/crosscheck.h"
@@ -149,10 +150,10 @@ int main(int argc, char** argv) {
         if (!row) throw Error(ErrorCode::kNotFound, "evaluation " + std::to_string(evaluation_id) + " is not in " + db_path);
         genome = evogait::gait::FromVector(row->genes);
         const auto exp = store->GetExperiment(row->experiment_id);
-        const auto config = evogait::experiment::ExperimentConfigFromJson(evogait::ParseJson(exp->config_json, "stored configuration"));
-        options = config.trial;
+        if (!exp) throw Error(ErrorCode::kNotFound, "experiment " + std::to_string(row->experiment_id) + " is not in " + db_path);
+        const auto config = evogait::experiment::StoredConfig(*exp);
+        options = evogait::experiment::TrialOptionsFor(config, row->generation, row->individual);
         robust = config.robust;
-        options.seed = evogait::experiment::TrialSeed(config.seed, row->generation, row->individual);
       } else {
         genome = LoadGenome(genome_path);
       }

@@ -373,13 +373,10 @@ struct Gateway::Impl {
     SendJson(res, 200, j);
   }
 
-  // The trial options a stored evaluation was judged with (its experiment's, with its seed).
-  sim::TrialOptions StoredTrialOptions(const store::Store& s, const store::EvaluationRow& row) {
-    const auto experiment = RequireExperiment(s, row.experiment_id);
-    const auto config = experiment::ExperimentConfigFromJson(ParseJson(experiment.config_json, "stored configuration"));
-    sim::TrialOptions o = config.trial;
-    o.seed = experiment::TrialSeed(config.seed, row.generation, row.individual);
-    return o;
+  // The trial options a stored evaluation was judged with.
+  static sim::TrialOptions StoredTrialOptions(const store::Store& s, const store::EvaluationRow& row) {
+    return experiment::TrialOptionsFor(experiment::StoredConfig(RequireExperiment(s, row.experiment_id)),
+                                       row.generation, row.individual);
   }
 
   static json CrosscheckToJson(const store::CrosscheckRow& c) {
@@ -429,14 +426,8 @@ struct Gateway::Impl {
       if (!runs[k].trajectory) throw Error(ErrorCode::kInternal, "crosscheck: the worker returned no trajectory");
       paths[k] = sim::TrajectoryFromJson(*runs[k].trajectory, "trajectory");
     }
-    const sim::Agreement agreement = sim::Compare(runs[0].result, paths[0], runs[1].result, paths[1]);
-    store::CrosscheckRow row;
-    row.evaluation_id = id;
-    row.bullet_json = sim::ToJson(runs[0].result).dump();
-    row.mujoco_json = sim::ToJson(runs[1].result).dump();
-    row.agreement_json = sim::ToJson(agreement).dump();
     auto s = pool.Acquire();
-    row.id = s->InsertCrosscheck(row);
+    s->InsertCrosscheck(experiment::MakeCrosscheckRow(id, runs[0].result, paths[0], runs[1].result, paths[1]));
     const auto stored = s->Crosschecks(id);
     const std::string location = "/api/v1/evaluations/" + std::to_string(id);
     res.set_header("Location", location);
@@ -456,9 +447,10 @@ struct Gateway::Impl {
     const auto row = s->GetEvaluation(id);
     if (!row) throw HttpError(404, "evaluation " + std::to_string(id) + " does not exist");
     const auto experiment = RequireExperiment(*s, row->experiment_id);
-    const auto config = experiment::ExperimentConfigFromJson(ParseJson(experiment.config_json, "stored configuration"));
-    o.blend_s = config.trial.blend_s;  // the same blend-in as the trial it was judged by
-    if (!q.Get("duration_s")) o.duration_s = config.trial.duration_s;
+    const auto config = experiment::StoredConfig(experiment);
+    const sim::TrialOptions trial = experiment::TrialOptionsFor(config, row->generation, row->individual);
+    o.blend_s = trial.blend_s;  // the same blend-in as the trial it was judged by
+    if (!q.Get("duration_s")) o.duration_s = trial.duration_s;
     const gait::Genome genome = gait::FromVector(row->genes);
     const auto timeline = exporter::ExportTimeline(*robot, genome, o);
     exporter::Provenance p;
@@ -466,7 +458,7 @@ struct Gateway::Impl {
     p.source = "evaluation " + std::to_string(id) + " (experiment " + std::to_string(row->experiment_id) + " \"" +
                experiment.name + "\", generation " + std::to_string(row->generation) + ", individual " +
                std::to_string(row->individual) + ")";
-    p.seed = experiment::TrialSeed(config.seed, row->generation, row->individual);
+    p.seed = trial.seed;
     p.commit = exporter::BuildCommit();
     res.status = 200;
     if (format == "json") {

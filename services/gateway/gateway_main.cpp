@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
 #ifdef EVOGAIT_GATEWAY_LOCAL
     if (local_threads > 0)
       farm = std::make_unique<evogait::gateway::LocalFarm>(
-          evogait::sim::SimModel::LoadFile(evogait::sim::SimModel::DefaultUrdfPath()), local_threads, "gateway-local");
+          evogait::sim::SimModel::LoadFile(options.model_path), local_threads, "gateway-local");
 #endif
     if (!farm) farm = std::make_unique<evogait::gateway::DdsFarm>();
     (void)local_threads;

@@ -34,6 +34,12 @@ std::uint64_t TrialSeed(std::uint64_t experiment_seed, int generation, int indiv
                     static_cast<std::uint64_t>(static_cast<std::uint32_t>(individual)));
 }
 
+sim::TrialOptions TrialOptionsFor(const ExperimentConfig& c, int generation, int individual) {
+  sim::TrialOptions o = c.trial;
+  o.seed = TrialSeed(c.seed, generation, individual);
+  return o;
+}
+
 void Validate(const ExperimentConfig& c) {
   if (c.name.empty() || c.name.size() > 200) ThrowInvalid("name: must be 1 to 200 characters");
   if (c.algorithm != "ga" && c.algorithm != "cmaes" && c.algorithm != "random" && c.algorithm != "grid")

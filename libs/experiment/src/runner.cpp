@@ -30,6 +30,21 @@ GeneKey KeyOf(const evolve::Point& p) {
 
 }  // namespace
 
+ExperimentConfig StoredConfig(const store::ExperimentRow& row) {
+  return ExperimentConfigFromJson(ParseJson(row.config_json, "stored configuration"));
+}
+
+store::CrosscheckRow MakeCrosscheckRow(std::int64_t evaluation_id, const sim::TrialResult& bullet,
+                                       const sim::Trajectory& bullet_path, const sim::TrialResult& mujoco,
+                                       const sim::Trajectory& mujoco_path) {
+  store::CrosscheckRow row;
+  row.evaluation_id = evaluation_id;
+  row.bullet_json = sim::ToJson(bullet).dump();
+  row.mujoco_json = sim::ToJson(mujoco).dump();
+  row.agreement_json = sim::ToJson(sim::Compare(bullet, bullet_path, mujoco, mujoco_path)).dump();
+  return row;
+}
+
 store::EvaluationRow MakeRow(std::int64_t experiment_id, const EvaluationJob& job, const EvaluationOutcome& out) {
   store::EvaluationRow r;
   r.experiment_id = experiment_id;
@@ -76,8 +91,7 @@ bool CrosscheckTop(store::Store& store, std::int64_t id, const ExperimentConfig&
       job.generation = -1;  // not a generation of the search
       job.individual = static_cast<int>(2 * i) + engine;
       job.genome = gait::FromVector(top[i].genes);
-      job.options = config.trial;
-      job.options.seed = TrialSeed(config.seed, top[i].generation, top[i].individual);
+      job.options = TrialOptionsFor(config, top[i].generation, top[i].individual);
       job.options.engine = engine == 0 ? sim::EngineKind::kBullet : sim::EngineKind::kMujoco;
       job.record = true;
       jobs.push_back(job);
@@ -97,12 +111,7 @@ bool CrosscheckTop(store::Store& store, std::int64_t id, const ExperimentConfig&
     const auto& m = *outcomes[2 * i + 1];
     const auto bullet_path = sim::TrajectoryFromJson(ParseJson(b.trajectory_json, "trajectory"), "trajectory");
     const auto mujoco_path = sim::TrajectoryFromJson(ParseJson(m.trajectory_json, "trajectory"), "trajectory");
-    store::CrosscheckRow row;
-    row.evaluation_id = top[i].id;
-    row.bullet_json = sim::ToJson(b.result).dump();
-    row.mujoco_json = sim::ToJson(m.result).dump();
-    row.agreement_json = sim::ToJson(sim::Compare(b.result, bullet_path, m.result, mujoco_path)).dump();
-    store.InsertCrosscheck(row);
+    store.InsertCrosscheck(MakeCrosscheckRow(top[i].id, b.result, bullet_path, m.result, mujoco_path));
   }
   return true;
 }
@@ -114,7 +123,7 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
   if (!row) throw Error(ErrorCode::kNotFound, "experiment " + std::to_string(id) + " does not exist");
   ExperimentConfig config;
   try {
-    config = ExperimentConfigFromJson(ParseJson(row->config_json, "stored configuration"));
+    config = StoredConfig(*row);
   } catch (const Error& e) {
     store.Transition(id, {store::ExperimentStatus::kQueued, store::ExperimentStatus::kRunning},
                      store::ExperimentStatus::kFailed, std::string("invalid stored configuration: ") + e.what());
@@ -170,9 +179,8 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
       job.individual = static_cast<int>(k);
       GeneKey v = KeyOf(points[k]);
       job.genome = gait::FromVector(v);
-      job.options = config.trial;
+      job.options = TrialOptionsFor(config, g, static_cast<int>(k));
       job.robust = config.robust;
-      job.options.seed = TrialSeed(config.seed, g, static_cast<int>(k));
       // Identical genome and options give identical results: reuse what is stored. Only when
       // the trial seed does not matter: with start noise or robust conditions each individual's
       // seed draws new perturbations, and a re-asked elite must face them afresh.

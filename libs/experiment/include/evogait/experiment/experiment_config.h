@@ -87,5 +87,8 @@ gait::Genome StanceGenome();
 // Seed of the trial of one individual: a SplitMix64 hash of the experiment seed, generation
 // and index, so trials are reproducible and independent of evaluation order.
 std::uint64_t TrialSeed(std::uint64_t experiment_seed, int generation, int individual);
+// The trial options of one individual: the experiment's, with that individual's TrialSeed. The
+// one place that says which options a stored evaluation was judged with.
+sim::TrialOptions TrialOptionsFor(const ExperimentConfig& c, int generation, int individual);
 
 }  // namespace evogait::experiment
