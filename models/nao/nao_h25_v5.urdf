@@ -352,6 +352,8 @@
   </link>
   <link name="l_sole"/>
   <link name="r_sole"/>
+  <link name="CameraTop_frame"/>
+  <link name="CameraBottom_frame"/>
   <joint name="HeadYaw" type="revolute">
     <parent link="torso"/>
     <child link="Neck"/>
@@ -530,5 +532,18 @@
     <parent link="r_ankle"/>
     <child link="r_sole"/>
     <origin xyz="0 0 -0.04511" rpy="0 0 0"/>
+  </joint>
+  <!-- Head cameras (V4/V5): position and pitch in the Head frame, from the Nao's documentation
+       and the V5 URDF. The frames are x forward, y left, z up; the optical frame (z forward)
+       is derived from them by the camera renderer. -->
+  <joint name="CameraTop_sensor_fixed_joint" type="fixed">
+    <parent link="Head"/>
+    <child link="CameraTop_frame"/>
+    <origin xyz="0.05871 0 0.06364" rpy="0 0.0209435 0"/>
+  </joint>
+  <joint name="CameraBottom_sensor_fixed_joint" type="fixed">
+    <parent link="Head"/>
+    <child link="CameraBottom_frame"/>
+    <origin xyz="0.05071 0 0.01774" rpy="0 0.692896 0"/>
   </joint>
 </robot>

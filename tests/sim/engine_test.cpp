@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "evogait/robot/body_tree.h"
 #include "evogait/sim/servo.h"
 #include "sim_test_util.h"
 
@@ -188,6 +189,55 @@ TEST(EnginesAgree, JointsFollowTheSameTargetsAlike) {
     }
   }
   EXPECT_LT(std::sqrt(sum / n), 0.01);
+}
+
+// The whole-body model (every revolute joint actuated) stands in both engines with its arms
+// holding their posture; each body pose agrees with forward kinematics from the reported
+// joint angles, and the feet's poses carry the sole corners the engine reports.
+TEST_P(EngineTest, WholeBodyStandsAndReportsItsBodies) {
+  static const auto whole = SimModel::LoadFile(SimModel::DefaultUrdfPath(), Scope::kWholeBody);
+  auto w = MakeEngine(GetParam(), *whole, PhysicsOptions{}, ServoOptions{});
+  w->Place(gait::NeutralPosture());
+  const std::vector<double> posture = whole->Posture(gait::NeutralPosture());
+  w->SetBodyTargets(posture);
+  for (int s = 0; s < 500; ++s) w->Step();
+  EXPECT_GT(w->TorsoPose().translation().z(), 0.28);
+  const auto q = w->BodyJointAngles();
+  ASSERT_EQ(q.size(), whole->tree().bodies.size());
+  const int shoulder = whole->BodyOfJoint("LShoulderPitch");
+  ASSERT_GT(shoulder, 0);
+  EXPECT_NEAR(q[static_cast<std::size_t>(shoulder)], HeldArmPosture().at("LShoulderPitch"), 0.05);
+  const auto poses = w->BodyPoses();
+  const auto fk = robot::ForwardKinematics(whole->tree(), poses[0], q);
+  for (std::size_t b = 0; b < poses.size(); ++b) {
+    EXPECT_LT((poses[b].translation() - fk[b].translation()).norm(), 1e-4) << whole->tree().bodies[b].name;
+    EXPECT_LT((poses[b].linear() - fk[b].linear()).norm(), 1e-3) << whole->tree().bodies[b].name;
+  }
+  const auto soles = w->Soles();
+  const auto corners = whole->left_sole().Corners();
+  EXPECT_LT((poses[static_cast<std::size_t>(whole->left_sole().body)] * corners[0] - soles[0].corners_m[0]).norm(), 1e-6);
+  // At rest: no torso speed to speak of.
+  EXPECT_LT(w->TorsoLinearVelocity().norm(), 0.02);
+  EXPECT_LT(w->TorsoAngularVelocity().norm(), 0.1);
+}
+
+// Set in motion by a push, the torso's reported velocity is the rate of change of its pose.
+TEST_P(EngineTest, TorsoVelocityIsTheRateOfChangeOfItsPose) {
+  PhysicsOptions p;
+  p.gravity_mps2 = 0.0;
+  auto w = Make(p);
+  w->Place(gait::NeutralPosture());
+  w->SetTorsoForce(20.0, -10.0);
+  for (int s = 0; s < 50; ++s) w->Step();
+  w->SetTorsoForce(0.0, 0.0);
+  const Eigen::Isometry3d a = w->TorsoPose();
+  const Eigen::Vector3d com_in_torso = Nao()->tree().bodies[0].inertial.com_m;
+  const Eigen::Vector3d com_a = a * com_in_torso;
+  w->Step();
+  const Eigen::Isometry3d b = w->TorsoPose();
+  const Eigen::Vector3d fd = (b * com_in_torso - com_a) / p.time_step_s;
+  EXPECT_GT(fd.norm(), 0.05);
+  EXPECT_LT((w->TorsoLinearVelocity() - fd).norm(), 0.02 * fd.norm() + 1e-3);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothEngines, EngineTest, ::testing::Values(EngineKind::kBullet, EngineKind::kMujoco), Name);

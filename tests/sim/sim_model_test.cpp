@@ -36,4 +36,24 @@ TEST(SimModel, SoleCorners) {
   EXPECT_NEAR(corners[0].y() - corners[1].y(), 0.086, 1e-9);
 }
 
+// The whole-body scope actuates every revolute joint of the URDF (head, arms, hip yaw-pitch,
+// legs) under its URDF name, and keeps every gram.
+TEST(SimModel, WholeBodyActuatesEveryRevoluteJoint) {
+  const auto m = SimModel::LoadFile(SimModel::DefaultUrdfPath(), Scope::kWholeBody);
+  std::vector<std::string> revolute;
+  for (const auto& j : m->robot().joints())
+    if (j.type == robot::JointType::kRevolute) revolute.push_back(j.name);
+  EXPECT_EQ(revolute.size(), 24u);
+  EXPECT_EQ(m->tree().bodies.size(), revolute.size() + 1);
+  for (const auto& name : revolute) EXPECT_GT(m->BodyOfJoint(name), 0) << name;
+  EXPECT_EQ(m->BodyOfJoint("NoSuchJoint"), -1);
+  EXPECT_NEAR(m->total_mass_kg(), Nao()->total_mass_kg(), 1e-9);
+  EXPECT_GT(m->body_of_leg_joint()[gait::Index(gait::LegJoint::kLHipYawPitch)], 0);
+  // The posture: legs as given, arms as held, everything inside its limits.
+  const auto q = m->Posture(gait::NeutralPosture());
+  EXPECT_DOUBLE_EQ(q[static_cast<std::size_t>(m->BodyOfJoint("RElbowYaw"))], HeldArmPosture().at("RElbowYaw"));
+  EXPECT_DOUBLE_EQ(q[static_cast<std::size_t>(m->BodyOfJoint("LKneePitch"))],
+                   gait::NeutralPosture()[gait::Index(gait::LegJoint::kLKneePitch)]);
+}
+
 }  // namespace evogait::sim

@@ -148,6 +148,23 @@ class MujocoWorld : public sim::Engine {
     if (!m_) throw Error(ErrorCode::kInternal, "mujoco: cannot copy the model");
     m_->opt.timestep = physics.time_step_s;
     m_->opt.iterations = physics.solver_iterations;
+    // MuJoCo numbers bodies and joints depth first; the tree numbers them parents first. Map
+    // each tree body to its MuJoCo body, qpos and dof addresses (actuator a drives body a + 1).
+    const auto nbodies = model.tree().bodies.size();
+    mj_body_.assign(nbodies, 0);
+    qpos_.assign(nbodies, 0);
+    dof_.assign(nbodies, 0);
+    for (std::size_t i = 0; i < nbodies; ++i) {
+      const std::string name = std::string("b").append(std::to_string(i));
+      mj_body_[i] = mj_name2id(m_, mjOBJ_BODY, name.c_str());
+      if (mj_body_[i] < 0) throw Error(ErrorCode::kInternal, "mujoco: no body " + name);
+      if (i == 0) continue;
+      const std::string joint = std::string("j").append(std::to_string(i));
+      const int j = mj_name2id(m_, mjOBJ_JOINT, joint.c_str());
+      if (j < 0) throw Error(ErrorCode::kInternal, "mujoco: no joint " + joint);
+      qpos_[i] = m_->jnt_qposadr[j];
+      dof_[i] = m_->jnt_dofadr[j];
+    }
     const double slope = physics.slope_deg * std::numbers::pi / 180.0;
     m_->opt.gravity[0] = -physics.gravity_mps2 * std::sin(slope);
     m_->opt.gravity[1] = 0.0;
@@ -162,8 +179,9 @@ class MujocoWorld : public sim::Engine {
     const int bodies = static_cast<int>(model.tree().bodies.size());
     for (int i = 0; i < bodies; ++i) {
       const double s = static_cast<std::size_t>(i) < physics.body_mass_scale.size() ? physics.body_mass_scale[static_cast<std::size_t>(i)] : 1.0;
-      m_->body_mass[i + 1] *= s;
-      for (int k = 0; k < 3; ++k) m_->body_inertia[3 * (i + 1) + k] *= s;
+      const int mb = mj_body_[static_cast<std::size_t>(i)];
+      m_->body_mass[mb] *= s;
+      for (int k = 0; k < 3; ++k) m_->body_inertia[3 * mb + k] *= s;
     }
     for (int a = 0; a < m_->nu; ++a) {
       const auto range = sim::ServoTorqueRange(model.limits()[static_cast<std::size_t>(a + 1)], servo, 0.0);
@@ -183,11 +201,7 @@ class MujocoWorld : public sim::Engine {
 
   void Place(const gait::LegTargets& posture_rad) override {
     const auto& bodies = model_.tree().bodies;
-    std::vector<double> q(bodies.size(), 0.0);
-    for (std::size_t j = 0; j < gait::kLegJointCount; ++j) {
-      const int b = model_.body_of_leg_joint()[j];
-      if (b > 0) q[static_cast<std::size_t>(b)] = sim::ClipToLimits(posture_rad[j], model_.limits()[static_cast<std::size_t>(b)]);
-    }
+    const std::vector<double> q = model_.Posture(posture_rad);
     mj_resetData(m_, d_);
     d_->qpos[0] = 0.0;
     d_->qpos[1] = 0.0;
@@ -195,7 +209,7 @@ class MujocoWorld : public sim::Engine {
     d_->qpos[3] = 1.0;
     d_->qpos[4] = d_->qpos[5] = d_->qpos[6] = 0.0;
     for (std::size_t i = 1; i < bodies.size(); ++i) {
-      d_->qpos[7 + i - 1] = q[i];
+      d_->qpos[qpos_[i]] = q[i];
       targets_[i] = q[i];
     }
     mj_forward(m_, d_);
@@ -215,15 +229,15 @@ class MujocoWorld : public sim::Engine {
     for (int a = 0; a < m_->nu; ++a) {
       const auto b = static_cast<std::size_t>(a + 1);
       const auto& lim = model_.limits()[b];
-      const double v = sim::ServoVelocityCommand(targets_[b], d_->qpos[7 + a], servo_.position_gain_per_s, lim);
-      const double w = d_->qvel[6 + a];
+      const double v = sim::ServoVelocityCommand(targets_[b], d_->qpos[qpos_[b]], servo_.position_gain_per_s, lim);
+      const double w = d_->qvel[dof_[b]];
       const auto range = sim::ServoTorqueRange(lim, servo_, w);
       m_->actuator_forcerange[2 * a] = range.lower_n_m;
       m_->actuator_forcerange[2 * a + 1] = range.upper_n_m;
       // The torque that brings the joint to the commanded speed within this step, given its
       // own inertia (the diagonal of the joint-space mass matrix, armature included), inside the
       // motor's range: what Bullet's motor constraint solves for.
-      const double inertia = d_->qM[m_->dof_Madr[6 + a]];
+      const double inertia = d_->qM[m_->dof_Madr[dof_[b]]];
       d_->ctrl[a] = std::clamp(inertia * (v - w) / m_->opt.timestep, range.lower_n_m, range.upper_n_m);
     }
     d_->xfrc_applied[6 + 0] = force_x_;
@@ -243,11 +257,11 @@ class MujocoWorld : public sim::Engine {
   }
 
   gait::LegTargets JointAngles() const override {
-    return sim::PerLegJoint(model_, [&](int b) { return d_->qpos[7 + b - 1]; });
+    return sim::PerLegJoint(model_, [&](int b) { return d_->qpos[qpos_[static_cast<std::size_t>(b)]]; });
   }
 
   gait::LegTargets JointSpeeds() const override {
-    return sim::PerLegJoint(model_, [&](int b) { return d_->qvel[6 + b - 1]; });
+    return sim::PerLegJoint(model_, [&](int b) { return d_->qvel[dof_[static_cast<std::size_t>(b)]]; });
   }
 
   gait::LegTargets MotorTorques() const override {
@@ -255,20 +269,11 @@ class MujocoWorld : public sim::Engine {
   }
 
   std::array<SoleState, 2> Soles() const override {
-    if (kinematics_stale_) {
-      mj_kinematics(m_, d_);  // poses of the state after the last step
-      kinematics_stale_ = false;
-    }
+    Refresh();
     std::array<SoleState, 2> out{};
     int k = 0;
     for (const sim::Sole* s : {&model_.left_sole(), &model_.right_sole()}) {
-      const int body = s->body + 1;
-      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      pose.translation() = Eigen::Vector3d(d_->xpos[3 * body], d_->xpos[3 * body + 1], d_->xpos[3 * body + 2]);
-      pose.linear() = Eigen::Quaterniond(d_->xquat[4 * body], d_->xquat[4 * body + 1], d_->xquat[4 * body + 2],
-                                         d_->xquat[4 * body + 3])
-                          .normalized()
-                          .toRotationMatrix();
+      const Eigen::Isometry3d pose = WorldPose(mj_body_[static_cast<std::size_t>(s->body)]);
       const auto corners = s->Corners();
       for (std::size_t c = 0; c < corners.size(); ++c) out[static_cast<std::size_t>(k)].corners_m[c] = pose * corners[c];
       ++k;
@@ -283,14 +288,77 @@ class MujocoWorld : public sim::Engine {
     force_y_ = fy_n;
   }
 
+  void SetBodyTargets(const std::vector<double>& targets_rad) override {
+    const std::size_t n = std::min(targets_rad.size(), targets_.size());
+    for (std::size_t b = 1; b < n; ++b) targets_[b] = sim::ClipToLimits(targets_rad[b], model_.limits()[b]);
+  }
+
+  std::vector<double> BodyJointAngles() const override {
+    std::vector<double> out(targets_.size(), 0.0);
+    for (std::size_t b = 1; b < out.size(); ++b) out[b] = d_->qpos[qpos_[b]];
+    return out;
+  }
+
+  std::vector<double> BodyJointSpeeds() const override {
+    std::vector<double> out(targets_.size(), 0.0);
+    for (std::size_t b = 1; b < out.size(); ++b) out[b] = d_->qvel[dof_[b]];
+    return out;
+  }
+
+  std::vector<double> BodyMotorTorques() const override {
+    std::vector<double> out(targets_.size(), 0.0);
+    for (std::size_t b = 1; b < out.size(); ++b) out[b] = d_->actuator_force[b - 1];
+    return out;
+  }
+
+  std::vector<Eigen::Isometry3d> BodyPoses() const override {
+    Refresh();
+    std::vector<Eigen::Isometry3d> out(targets_.size(), Eigen::Isometry3d::Identity());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = WorldPose(mj_body_[i]);
+    return out;
+  }
+
+  // Free joint: qvel[0..2] is the body origin's linear velocity in the world frame (the torso
+  // body's frame is the tree's base frame, at whose origin MuJoCo puts the free joint),
+  // qvel[3..5] the angular velocity in the body frame.
+  Eigen::Vector3d TorsoLinearVelocity() const override {
+    const Eigen::Vector3d v_origin(d_->qvel[0], d_->qvel[1], d_->qvel[2]);
+    const Eigen::Matrix3d r = TorsoPose().linear();
+    const Eigen::Vector3d w = TorsoAngularVelocity();
+    const Eigen::Vector3d com_world = r * Eigen::Vector3d(m_->body_ipos[3], m_->body_ipos[4], m_->body_ipos[5]);
+    return v_origin + w.cross(com_world);
+  }
+
+  Eigen::Vector3d TorsoAngularVelocity() const override {
+    return TorsoPose().linear() * Eigen::Vector3d(d_->qvel[3], d_->qvel[4], d_->qvel[5]);
+  }
+
   const mjModel* model() const { return m_; }
 
  private:
+  // Body poses of the state after the last step (mj_step leaves those of the state before it).
+  void Refresh() const {
+    if (kinematics_stale_) {
+      mj_kinematics(m_, d_);
+      kinematics_stale_ = false;
+    }
+  }
+  Eigen::Isometry3d WorldPose(int mj_body) const {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(d_->xpos[3 * mj_body], d_->xpos[3 * mj_body + 1], d_->xpos[3 * mj_body + 2]);
+    pose.linear() = Eigen::Quaterniond(d_->xquat[4 * mj_body], d_->xquat[4 * mj_body + 1], d_->xquat[4 * mj_body + 2],
+                                       d_->xquat[4 * mj_body + 3])
+                        .normalized()
+                        .toRotationMatrix();
+    return pose;
+  }
+
   const SimModel& model_;
   sim::ServoOptions servo_;
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
   std::vector<double> targets_;  // index = body
+  std::vector<int> mj_body_, qpos_, dof_;  // index = body
   double force_x_ = 0.0, force_y_ = 0.0;
   double time_s_ = 0.0;
   mutable bool kinematics_stale_ = false;
@@ -340,7 +408,10 @@ std::unique_ptr<sim::Engine> MakeMujocoWorld(const SimModel& model, const sim::P
 std::vector<double> MujocoBodyMasses(const SimModel& model) {
   const auto compiled = Compiled(MujocoModelXml(model));
   std::vector<double> masses;
-  for (std::size_t i = 0; i < model.tree().bodies.size(); ++i) masses.push_back(compiled->body_mass[i + 1]);
+  for (std::size_t i = 0; i < model.tree().bodies.size(); ++i) {
+    const std::string name = std::string("b").append(std::to_string(i));
+    masses.push_back(compiled->body_mass[mj_name2id(compiled.get(), mjOBJ_BODY, name.c_str())]);
+  }
   return masses;
 }
 

@@ -95,8 +95,17 @@ struct PhysicsWorld::Impl {
 };
 
 btCompoundShape* PhysicsWorld::Impl::MakeShape(const robot::Body& b, const Eigen::Isometry3d& com) {
-  if (b.collisions.empty()) return nullptr;
   auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(b.collisions.size()));
+  if (b.collisions.empty()) {
+    // A body with no geometry of its own (a hip yaw-pitch link in the whole-body model) still
+    // needs a collider, or Bullet would not solve its motor: a 1 mm sphere, which touches
+    // nothing (empty mask).
+    auto dot = std::make_unique<btSphereShape>(btScalar(0.001));
+    compound->addChildShape(btTransform::getIdentity(), dot.get());
+    shapes.push_back(std::move(dot));
+    compounds.push_back(std::move(compound));
+    return compounds.back().get();
+  }
   for (const auto& c : b.collisions) {
     std::unique_ptr<btCollisionShape> shape;
     switch (c.type) {
@@ -180,7 +189,6 @@ void PhysicsWorld::Impl::Build() {
   for (int i = 0; i <= links; ++i) {
     const auto& b = bodies[static_cast<std::size_t>(i)];
     btCompoundShape* shape = MakeShape(b, com_in_body[static_cast<std::size_t>(i)]);
-    if (!shape) continue;
     auto col = std::make_unique<btMultiBodyLinkCollider>(body.get(), i - 1);
     col->setCollisionShape(shape);
     const bool foot = i == model.left_sole().body || i == model.right_sole().body;
@@ -194,7 +202,7 @@ void PhysicsWorld::Impl::Build() {
     const LegSide side = model.leg_side()[static_cast<std::size_t>(i)];
     int group = kRobotGroup;
     int mask = foot ? kGroundGroup : 0;
-    if (physics.leg_collisions && side != LegSide::kNone) {
+    if (physics.leg_collisions && side != LegSide::kNone && !b.collisions.empty()) {
       group = side == LegSide::kLeft ? kLeftLegGroup : kRightLegGroup;
       mask |= side == LegSide::kLeft ? kRightLegGroup : kLeftLegGroup;
     }
@@ -208,18 +216,6 @@ void PhysicsWorld::Impl::Build() {
     colliders.push_back(std::move(col));
   }
 
-  // A motor is solved only if its link or the link's parent has a collider (see above).
-  for (int i = 1; i <= links; ++i) {
-    const int parent = bodies[static_cast<std::size_t>(i)].parent;
-    const bool has = body->getLink(i - 1).m_collider != nullptr ||
-                     (parent == 0 ? body->getBaseCollider() != nullptr
-                                  : body->getLink(parent - 1).m_collider != nullptr);
-    if (!has) {
-      throw Error(ErrorCode::kInvalidArgument,
-                  "robot model: body " + bodies[static_cast<std::size_t>(i)].name +
-                      " and its parent have no collision geometry; its motor would not be solved");
-    }
-  }
   targets.assign(bodies.size(), 0.0);
   motors.resize(static_cast<std::size_t>(links));
   for (int i = 1; i <= links; ++i) {
@@ -248,11 +244,7 @@ PhysicsWorld::~PhysicsWorld() = default;
 void PhysicsWorld::Place(const gait::LegTargets& posture_rad) {
   auto& im = *impl_;
   const auto& bodies = im.model.tree().bodies;
-  std::vector<double> q(bodies.size(), 0.0);
-  for (std::size_t j = 0; j < gait::kLegJointCount; ++j) {
-    const int b = im.model.body_of_leg_joint()[j];
-    if (b > 0) q[static_cast<std::size_t>(b)] = ClipToLimits(posture_rad[j], im.model.limits()[static_cast<std::size_t>(b)]);
-  }
+  const std::vector<double> q = im.model.Posture(posture_rad);
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = PlacementHeight(im.model, q);
   const Eigen::Isometry3d base_com = base * im.com_in_body[0];
@@ -314,6 +306,7 @@ gait::LegTargets PhysicsWorld::JointSpeeds() const {
 
 gait::LegTargets PhysicsWorld::MotorTorques() const {
   const auto& im = *impl_;
+  if (time_s_ == 0.0) return gait::LegTargets{};  // Bullet allocates the motor rows at the first step
   return PerLegJoint(im.model, [&](int b) {
     return double(im.motors[static_cast<std::size_t>(b - 1)]->getAppliedImpulse(0)) / im.physics.time_step_s;
   });
@@ -325,6 +318,53 @@ double PhysicsWorld::TotalMassKg() const {
   for (int i = 0; i < im.body->getNumLinks(); ++i) m += im.body->getLinkMass(i);
   return m;
 }
+
+void PhysicsWorld::SetBodyTargets(const std::vector<double>& targets_rad) {
+  auto& im = *impl_;
+  const std::size_t n = std::min(targets_rad.size(), im.targets.size());
+  for (std::size_t b = 1; b < n; ++b) im.targets[b] = ClipToLimits(targets_rad[b], im.model.limits()[b]);
+}
+
+std::vector<double> PhysicsWorld::BodyJointAngles() const {
+  const auto& im = *impl_;
+  std::vector<double> out(im.targets.size(), 0.0);
+  for (std::size_t b = 1; b < out.size(); ++b) out[b] = im.body->getJointPos(static_cast<int>(b) - 1);
+  return out;
+}
+
+std::vector<double> PhysicsWorld::BodyJointSpeeds() const {
+  const auto& im = *impl_;
+  std::vector<double> out(im.targets.size(), 0.0);
+  for (std::size_t b = 1; b < out.size(); ++b) out[b] = im.body->getJointVel(static_cast<int>(b) - 1);
+  return out;
+}
+
+std::vector<double> PhysicsWorld::BodyMotorTorques() const {
+  const auto& im = *impl_;
+  std::vector<double> out(im.targets.size(), 0.0);
+  if (time_s_ == 0.0) return out;  // Bullet allocates the motor rows at the first step
+  for (std::size_t b = 1; b < out.size(); ++b)
+    out[b] = double(im.motors[b - 1]->getAppliedImpulse(0)) / im.physics.time_step_s;
+  return out;
+}
+
+std::vector<Eigen::Isometry3d> PhysicsWorld::BodyPoses() const {
+  const auto& im = *impl_;
+  std::vector<Eigen::Isometry3d> out(im.targets.size(), Eigen::Isometry3d::Identity());
+  out[0] = TorsoPose();
+  for (std::size_t b = 1; b < out.size(); ++b) {
+    const btTransform& com = im.body->getLink(static_cast<int>(b) - 1).m_cachedWorldTransform;
+    Eigen::Isometry3d c = Eigen::Isometry3d::Identity();
+    c.translation() = ToEigen(com.getOrigin());
+    c.linear() = ToEigen(com.getRotation()).toRotationMatrix();
+    out[b] = c * im.com_in_body[b].inverse();
+  }
+  return out;
+}
+
+Eigen::Vector3d PhysicsWorld::TorsoLinearVelocity() const { return ToEigen(impl_->body->getBaseVel()); }
+
+Eigen::Vector3d PhysicsWorld::TorsoAngularVelocity() const { return ToEigen(impl_->body->getBaseOmega()); }
 
 void PhysicsWorld::SetTorsoForce(double fx_n, double fy_n) {
   impl_->torso_force = btVector3(btScalar(fx_n), btScalar(fy_n), 0);

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "evogait/gait/cpg.h"
 #include "evogait/sim/indicators.h"
@@ -46,6 +47,18 @@ class Engine {
   virtual double TotalMassKg() const = 0;
   // A horizontal force (N, world frame) on the torso during the following steps until changed.
   virtual void SetTorsoForce(double fx_n, double fy_n) = 0;
+
+  // Whole-body access (the live robot), one entry per body of the model's tree, the base's
+  // entry unused: targets of the joint into each body (clipped to its limits, held until the
+  // next call), its angle, speed and last motor torque, and every body frame's world pose.
+  virtual void SetBodyTargets(const std::vector<double>& targets_rad) = 0;
+  virtual std::vector<double> BodyJointAngles() const = 0;
+  virtual std::vector<double> BodyJointSpeeds() const = 0;
+  virtual std::vector<double> BodyMotorTorques() const = 0;
+  virtual std::vector<Eigen::Isometry3d> BodyPoses() const = 0;
+  // World-frame velocity of the torso's centre of mass (m/s) and its angular velocity (rad/s).
+  virtual Eigen::Vector3d TorsoLinearVelocity() const = 0;
+  virtual Eigen::Vector3d TorsoAngularVelocity() const = 0;
 
   // The torso sample for the indicators: ground position, height and tilt.
   TorsoSample Torso(double gait_time_s) const;

@@ -36,6 +36,13 @@ class PhysicsWorld : public Engine {
   std::array<SoleState, 2> Soles() const override;
   double TotalMassKg() const override;
   void SetTorsoForce(double fx_n, double fy_n) override;
+  void SetBodyTargets(const std::vector<double>& targets_rad) override;
+  std::vector<double> BodyJointAngles() const override;
+  std::vector<double> BodyJointSpeeds() const override;
+  std::vector<double> BodyMotorTorques() const override;
+  std::vector<Eigen::Isometry3d> BodyPoses() const override;
+  Eigen::Vector3d TorsoLinearVelocity() const override;
+  Eigen::Vector3d TorsoAngularVelocity() const override;
 
  private:
   struct Impl;

@@ -5,6 +5,10 @@
 // are actuated. Everything the trial holds still is welded with exact mass properties: the hip
 // yaw-pitch motor at 0 (the paper holds hip yaw at 0), the head straight, and the arms hanging
 // by the sides (see kHeldArmPosture). The base body is the torso with head, arms and pelvises.
+//
+// The whole-body scope (Scope::kWholeBody, for the live robot) actuates every revolute joint of
+// the URDF: head, arms, both hip yaw-pitch joints and the legs. Its held posture is the targets'
+// starting point rather than a weld.
 #pragma once
 
 #include <array>
@@ -41,12 +45,15 @@ struct Sole {
 // Which leg a body belongs to: the bodies from the hip roll joint down.
 enum class LegSide { kNone, kLeft, kRight };
 
+// Which joints are actuated: the ten CPG leg joints (trials), or every revolute joint.
+enum class Scope { kLegs, kWholeBody };
+
 class SimModel {
  public:
   // Builds from URDF text of a Nao H25 (throws Error on malformed input or missing joints).
-  static std::shared_ptr<const SimModel> FromUrdf(std::string_view urdf_xml);
+  static std::shared_ptr<const SimModel> FromUrdf(std::string_view urdf_xml, Scope scope = Scope::kLegs);
   // Reads and builds models/nao/nao_h25_v5.urdf or `path`.
-  static std::shared_ptr<const SimModel> LoadFile(const std::string& path);
+  static std::shared_ptr<const SimModel> LoadFile(const std::string& path, Scope scope = Scope::kLegs);
   static std::string DefaultUrdfPath();
 
   const robot::RobotModel& robot() const { return robot_; }
@@ -60,10 +67,20 @@ class SimModel {
   const std::vector<LegSide>& leg_side() const { return leg_side_; }
   // Total mass of the simulated bodies (kg).
   double total_mass_kg() const { return total_mass_kg_; }
+  Scope scope() const { return scope_; }
+  // URDF name of the joint into each body ("" for the base).
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
+  // Body driven by the joint `name`, -1 if the joint is not actuated in this scope.
+  int BodyOfJoint(std::string_view name) const;
+  // One angle per body (the base's 0): the legs in `legs` (LegJoint order), every other joint
+  // at its held angle, all clipped to the joint limits. Where engines place the robot.
+  std::vector<double> Posture(const gait::LegTargets& legs) const;
   const Sole& left_sole() const { return left_sole_; }
   const Sole& right_sole() const { return right_sole_; }
 
  private:
+  Scope scope_ = Scope::kLegs;
+  std::vector<std::string> joint_names_;
   robot::RobotModel robot_;
   robot::BodyTree tree_;
   std::map<std::string, double> held_;
