@@ -21,6 +21,20 @@ add_library(evogait_msgs ${gen_sources})
 target_include_directories(evogait_msgs SYSTEM PUBLIC "${gen_dir}")
 target_link_libraries(evogait_msgs PUBLIC fastrtps fastcdr)
 
+# ROS 2's message types on the wire (idl/ros2.idl), for the live robot.
+set(ros2_idl "${EVOGAIT_SOURCE_DIR}/idl/ros2.idl")
+set(ros2_sources "${gen_dir}/ros2.cxx" "${gen_dir}/ros2PubSubTypes.cxx")
+add_custom_command(
+  OUTPUT ${ros2_sources} "${gen_dir}/ros2.h" "${gen_dir}/ros2PubSubTypes.h"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${gen_dir}"
+  COMMAND ${FASTDDSGEN} -replace -d "${gen_dir}" "${ros2_idl}"
+  DEPENDS "${ros2_idl}"
+  COMMENT "fastddsgen idl/ros2.idl"
+  VERBATIM)
+add_library(evogait_ros2_msgs ${ros2_sources})
+target_include_directories(evogait_ros2_msgs SYSTEM PUBLIC "${gen_dir}")
+target_link_libraries(evogait_ros2_msgs PUBLIC fastrtps fastcdr)
+
 add_library(evogait_dds
   src/participant.cpp
   src/convert.cpp

@@ -11,7 +11,10 @@ using namespace eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 std::string ProfileName(QosClass q, bool writer) {
-  const char* base = q == QosClass::kReliable ? "evogait.reliable." : q == QosClass::kState ? "evogait.state." : "evogait.command.";
+  const char* base = q == QosClass::kReliable ? "evogait.reliable."
+                     : q == QosClass::kState  ? "evogait.state."
+                     : q == QosClass::kRos2   ? "evogait.ros2."
+                                              : "evogait.command.";
   return std::string(base) + (writer ? "writer" : "reader");
 }
 
@@ -43,6 +46,11 @@ void SetCommonQos(Qos& q, QosClass c) {
     case QosClass::kCommand:
       q.history().kind = KEEP_LAST_HISTORY_QOS;
       q.history().depth = 64;
+      break;
+    case QosClass::kRos2:
+      q.history().kind = KEEP_LAST_HISTORY_QOS;
+      q.history().depth = 10;
+      q.durability().kind = VOLATILE_DURABILITY_QOS;
       break;
   }
 }

@@ -32,7 +32,14 @@ inline constexpr const char* kExperimentProgress = "evogait/experiment_progress"
 }  // namespace topics
 
 // Endpoint QoS classes, each an XML profile "evogait.<class>.writer|reader".
-enum class QosClass { kReliable, kState, kCommand };
+// kRos2: ROS 2's default profile (RELIABLE, VOLATILE, KEEP_LAST 10), whose writers also match
+// ROS 2's sensor-data readers (BEST_EFFORT); the live robot's topics use it.
+enum class QosClass { kReliable, kState, kCommand, kRos2 };
+
+// The DDS name of ROS 2 topic `ros_topic` ("/joint_states" -> "rt/joint_states").
+inline std::string Ros2Topic(const std::string& ros_topic) {
+  return std::string("rt/").append(ros_topic.size() > 0 && ros_topic[0] == '/' ? ros_topic.substr(1) : ros_topic);
+}
 
 inline constexpr unsigned kProtocolVersion = 2;  // 2: indicators as name/value pairs, error codes, enums
 
@@ -86,6 +93,12 @@ class Writer {
   bool Write(const T& sample) {
     std::lock_guard<std::mutex> lock(mutex_);
     return writer_->write(const_cast<T*>(&sample));
+  }
+  // Blocks until every matched reliable reader has acknowledged what was written (false on
+  // timeout): a sample acknowledged is in the reader's history.
+  bool WaitForAcknowledgments(double timeout_s) {
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(timeout_s)) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   }
   int MatchedReaders() const {
     eprosima::fastdds::dds::PublicationMatchedStatus s;
