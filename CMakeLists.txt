@@ -61,6 +61,7 @@ add_subdirectory(services/dds)
 add_subdirectory(services/simulator)
 add_subdirectory(services/evolution)
 add_subdirectory(services/gateway)
+add_subdirectory(services/robot)
 add_subdirectory(tools)
 
 if(EVOGAIT_BUILD_TESTS)

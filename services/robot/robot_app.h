@@ -69,7 +69,8 @@ class RobotApp {
   using Command = std::function<void(live::LiveRobot&)>;
   void Enqueue(std::string topic, Command c);
   void ApplyCommands();
-  void Publish();
+  // Publishes the state; a new tick also offers a camera frame when one is due.
+  void Publish(bool new_tick = true);
   void Refuse(const std::string& topic, const std::string& why);
 
   RobotConfig config_;
