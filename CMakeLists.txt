@@ -62,6 +62,7 @@ add_subdirectory(services/simulator)
 add_subdirectory(services/evolution)
 add_subdirectory(services/gateway)
 add_subdirectory(services/robot)
+add_subdirectory(examples)
 add_subdirectory(tools)
 
 if(EVOGAIT_BUILD_TESTS)
