@@ -12,7 +12,8 @@ outer 0.048 m) and whose bottom face lies on the sole plane, 0.04511 m below
 the ankle roll axis.
 
 Hand/gripper joints and the 2e-6 kg dummy links of the original URDF are left
-out. Fixed, massless l_sole/r_sole frames are added under the feet.
+out. Fixed, massless l_sole/r_sole frames are added under the feet, and
+CameraTop_frame/CameraBottom_frame frames in the head.
 
 Standard library only. Usage (from the repository root):
     python3 scripts/gen-nao-urdf.py [output.urdf]
@@ -162,10 +163,15 @@ BOXES = {
     "r_ankle": ("0.162 0.086 0.015", "0.033 -0.005 -0.03761"),
 }
 
-# Fixed, massless end frames: name, parent, child, origin xyz
+# Fixed, massless end frames: name, parent, child, origin xyz, origin rpy.
+# The head cameras (V4/V5) sit in the Head frame where the Nao's documentation and the V5 URDF
+# put them, pitched down by 1.2 and 39.7 deg; their frames are x forward, y left, z up (the
+# optical frames, z forward, are derived by the live robot's renderer).
 FIXED = [
-    ("l_sole_joint", "l_ankle", "l_sole", "0 0 " + SOLE_Z),
-    ("r_sole_joint", "r_ankle", "r_sole", "0 0 " + SOLE_Z),
+    ("l_sole_joint", "l_ankle", "l_sole", "0 0 " + SOLE_Z, "0 0 0"),
+    ("r_sole_joint", "r_ankle", "r_sole", "0 0 " + SOLE_Z, "0 0 0"),
+    ("CameraTop_sensor_fixed_joint", "Head", "CameraTop_frame", "0.05871 0 0.06364", "0 0.0209435 0"),
+    ("CameraBottom_sensor_fixed_joint", "Head", "CameraBottom_frame", "0.05071 0 0.01774", "0 0.692896 0"),
 ]
 
 HEADER_COMMENT = """\
@@ -229,16 +235,16 @@ def build():
              f'<robot name="{ROBOT_NAME}">']
     for link in LINKS:
         lines += link_lines(*link)
-    for _, _, child, _ in FIXED:
+    for _, _, child, _, _ in FIXED:
         lines += [f'  <link name="{child}"/>']
     for joint in JOINTS:
         lines += joint_lines(*joint)
-    for name, parent, child, xyz in FIXED:
+    for name, parent, child, xyz, rpy in FIXED:
         lines += [
             f'  <joint name="{name}" type="fixed">',
             f'    <parent link="{parent}"/>',
             f'    <child link="{child}"/>',
-            f'    <origin xyz="{xyz}" rpy="0 0 0"/>',
+            f'    <origin xyz="{xyz}" rpy="{rpy}"/>',
             "  </joint>",
         ]
     lines.append("</robot>")

@@ -533,9 +533,6 @@
     <child link="r_sole"/>
     <origin xyz="0 0 -0.04511" rpy="0 0 0"/>
   </joint>
-  <!-- Head cameras (V4/V5): position and pitch in the Head frame, from the Nao's documentation
-       and the V5 URDF. The frames are x forward, y left, z up; the optical frame (z forward)
-       is derived from them by the camera renderer. -->
   <joint name="CameraTop_sensor_fixed_joint" type="fixed">
     <parent link="Head"/>
     <child link="CameraTop_frame"/>
