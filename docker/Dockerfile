@@ -3,15 +3,17 @@
 #   DOCKER_BUILDKIT=0 docker build --pull=false -f docker/Dockerfile --target gateway   -t evogait/gateway .
 #   DOCKER_BUILDKIT=0 docker build --pull=false -f docker/Dockerfile --target evolution -t evogait/evolution .
 #   DOCKER_BUILDKIT=0 docker build --pull=false -f docker/Dockerfile --target simulator -t evogait/simulator .
+#   DOCKER_BUILDKIT=0 docker build --pull=false -f docker/Dockerfile --target robot     -t evogait/robot .
 #   DOCKER_BUILDKIT=0 docker build --pull=false -f docker/Dockerfile --target discovery-server -t evogait/discovery-server .
 #
 # Stages:
-#   builder           every build dependency, compiles the three services (Release, no tests)
+#   builder           every build dependency, compiles the services (Release, no tests)
 #   runtime           debian:bookworm-slim + Fast DDS runtime, the entrypoint, the DDS profiles,
 #                     the unprivileged user "evogait" (uid 10001) and /data
 #   gateway           evogait-gateway; HEALTHCHECK GET /api/v1/healthz
 #   evolution         evogait-evolution
 #   simulator         evogait-simulator and the robot model
+#   robot             evogait-robot (the live Nao), the robot model and Mesa's software renderer
 #   discovery-server  fast-discovery-server (Fast DDS discovery server)
 # Each service stage installs just the Debian packages that provide its binary's shared libraries:
 # the builder finds them with ldd and dpkg -S (listed in /usr/share/evogait/*.packages).
@@ -33,6 +35,7 @@ RUN mkdir -p /usr/share/man/man1 \
       libbullet-dev libeigen3-dev libsqlite3-dev sqlite3 libcpp-httplib-dev nlohmann-json3-dev \
       libgtest-dev libbenchmark-dev liburdfdom-dev liburdfdom-tools libcli11-dev libspdlog-dev \
       prometheus-cpp-dev libmujoco-dev libqhull-dev libgl-dev libopengl-dev libglx-dev libpagmo-dev \
+      libegl-dev libegl1-mesa-dev libpng-dev \
  && rm -rf /var/lib/apt/lists/*
 
 WORKDIR /src
@@ -44,17 +47,18 @@ COPY config/ config/
 COPY libs/ libs/
 COPY services/ services/
 COPY tools/ tools/
+COPY examples/ examples/
 # BUILD_JOBS: parallel compile jobs (default: every core).
 ARG BUILD_JOBS=
 RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DEVOGAIT_BUILD_TESTS=OFF -DEVOGAIT_BUILD_BENCH=OFF \
  && cmake --build build -j"${BUILD_JOBS:-$(nproc)}" \
-      --target evogait-gateway evogait-evolution evogait-simulator \
- && strip build/bin/evogait-gateway build/bin/evogait-evolution build/bin/evogait-simulator
+      --target evogait-gateway evogait-evolution evogait-simulator evogait-robot \
+ && strip build/bin/evogait-gateway build/bin/evogait-evolution build/bin/evogait-simulator build/bin/evogait-robot
 # /out: the binaries and, for each, the Debian packages that provide its shared libraries
 # (found with ldd and dpkg -S). The runtime stages install exactly those packages.
 RUN mkdir /out \
  && for b in build/bin/evogait-gateway build/bin/evogait-evolution build/bin/evogait-simulator \
-             /usr/bin/fast-discovery-server; do \
+             build/bin/evogait-robot /usr/bin/fast-discovery-server; do \
       n=$(basename "$b"); \
       cp "$b" /out/; \
       for f in $(ldd "$b" | awk '$3 ~ /^\// {print $3}'); do \
@@ -144,6 +148,27 @@ USER evogait
 WORKDIR /tmp
 HEALTHCHECK --interval=10s --timeout=5s --start-period=10s --retries=3 CMD ["evogait-healthcheck", "process"]
 CMD ["evogait-simulator"]
+
+# ---------------------------------------------------------------------------------------------
+# The cameras render through EGL on Mesa's surfaceless platform, in software (llvmpipe): Mesa's
+# EGL and DRI drivers are loaded at run time, so ldd does not list them.
+FROM runtime AS robot
+ARG DEBIAN_FRONTEND=noninteractive
+COPY --from=builder /out/evogait-robot.packages /usr/share/evogait/
+RUN apt-get update \
+ && xargs -a /usr/share/evogait/evogait-robot.packages apt-get install -y --no-install-recommends \
+ && apt-get install -y --no-install-recommends libegl-mesa0 libgl1-mesa-dri \
+ && rm -rf /var/lib/apt/lists/*
+COPY models/ /usr/share/evogait/models/
+COPY --from=builder /out/evogait-robot /usr/local/bin/
+RUN if ldd /usr/local/bin/evogait-robot | grep 'not found'; then exit 1; fi
+ENV FASTRTPS_DEFAULT_PROFILES_FILE=/etc/evogait/dds/lan.xml \
+    ROS_DOMAIN_ID=0 \
+    EVOGAIT_MODEL=/usr/share/evogait/models/nao/nao_h25_v5.urdf
+USER evogait
+WORKDIR /tmp
+HEALTHCHECK --interval=10s --timeout=5s --start-period=10s --retries=3 CMD ["evogait-healthcheck", "process"]
+CMD ["evogait-robot"]
 
 # ---------------------------------------------------------------------------------------------
 # The server takes its own options (-i, -l, -p), not the participant profile of the services.

@@ -45,5 +45,10 @@ services:
     environment:
       FASTRTPS_DEFAULT_PROFILES_FILE: ${EVOGAIT_DDS_PROFILE:-/etc/evogait/dds/loopback.xml}
 
+  robot:
+    network_mode: host
+    environment:
+      FASTRTPS_DEFAULT_PROFILES_FILE: ${EVOGAIT_DDS_PROFILE:-/etc/evogait/dds/loopback.xml}
+
   discovery-server:
     network_mode: host

@@ -3,6 +3,7 @@
 #
 #   docker-compose -p evogait -f docker/compose.yaml up -d --scale simulator=4
 #   docker-compose -p evogait -f docker/compose.yaml --profile discovery up -d   # + discovery server
+#   docker-compose -p evogait -f docker/compose.yaml --profile robot up -d robot  # a live Nao (docs/robot.md)
 #   docker-compose -p evogait -f docker/compose.yaml -f docker/compose.host.yaml up -d   # host network
 #
 # Settings (shell environment or an .env file in this directory; defaults in brackets):
@@ -72,6 +73,23 @@ services:
     environment:
       <<: *dds-environment
       EVOGAIT_THREADS: ${EVOGAIT_SIMULATOR_THREADS:-}
+    volumes:
+      - ./dds:/etc/evogait/dds/local:ro
+
+  # Optional: one live simulated Nao on the DDS domain (docs/robot.md), with --profile robot.
+  # Its cameras render in software. Extra options: docker-compose run robot evogait-robot --speed 2.
+  robot:
+    image: ${EVOGAIT_IMAGE_PREFIX:-evogait}/robot:${EVOGAIT_TAG:-latest}
+    build:
+      context: ..
+      dockerfile: docker/Dockerfile
+      target: robot
+    profiles: ["robot"]
+    restart: unless-stopped
+    environment:
+      <<: *dds-environment
+      ROS_DOMAIN_ID: ${EVOGAIT_DDS_DOMAIN:-0}
+    command: ["evogait-robot"]
     volumes:
       - ./dds:/etc/evogait/dds/local:ro
 

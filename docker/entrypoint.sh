@@ -11,6 +11,7 @@
 #                          [--worker-timeout $EVOGAIT_WORKER_TIMEOUT]
 #       evogait-simulator  [--threads $EVOGAIT_THREADS] --id ${EVOGAIT_WORKER_ID:-<host>-<random>}
 #                          (the model is read from EVOGAIT_MODEL by the simulator)
+#       evogait-robot      (the DDS domain from ROS_DOMAIN_ID, the model from EVOGAIT_MODEL)
 #     Arguments after the service name are appended; a first argument that starts with "-"
 #     means "the image's service with these extra options". Any other command runs as given.
 set -euo pipefail
@@ -55,7 +56,7 @@ resolve_discovery_server() {
 # The service this image was built for (the one evogait-* binary in /usr/local/bin).
 image_service() {
   local b
-  for b in evogait-gateway evogait-evolution evogait-simulator; do
+  for b in evogait-gateway evogait-evolution evogait-simulator evogait-robot; do
     [ -x "/usr/local/bin/$b" ] && { echo "$b"; return 0; }
   done
   return 1
@@ -90,6 +91,10 @@ case "$cmd" in
     [ -n "$id" ] || id="${HOSTNAME:-$(cat /proc/sys/kernel/hostname)}-$(od -An -N3 -tx1 /dev/urandom | tr -d ' \n')"
     args+=(--id "$id")
     exec evogait-simulator "${args[@]}" "$@"
+    ;;
+  evogait-robot)
+    resolve_discovery_server
+    exec evogait-robot "$@"
     ;;
   *)
     exec "$cmd" "$@"

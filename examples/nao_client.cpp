@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
     std::atomic<double> clock{-1.0};
     std::mutex mutex;
     gm::Pose_ pose;
+    bool have_pose = false;
     sn::Image_ image;
     bool have_image = false;
     evogait::dds::Reader<rosgraph_msgs::msg::dds_::Clock_, rosgraph_msgs::msg::dds_::Clock_PubSubType> clock_reader(
@@ -77,6 +78,7 @@ int main(int argc, char** argv) {
         p, Ros2Topic("/nao/pose"), QosClass::kRos2, [&](const gm::PoseStamped_& m, const auto&) {
           std::lock_guard<std::mutex> lock(mutex);
           pose = m.pose();
+          have_pose = true;
         });
     evogait::dds::Reader<sn::Image_, sn::Image_PubSubType> image_reader(
         p, Ros2Topic("/nao/camera/top/image_raw"), QosClass::kRos2, [&](const sn::Image_& m, const auto&) {
@@ -84,7 +86,11 @@ int main(int argc, char** argv) {
           image = m;
           have_image = true;
         });
-    if (!WaitUntil([&] { return gait.MatchedReaders() > 0 && head.MatchedReaders() > 0 && clock >= 0; }, 15.0)) {
+    auto connected = [&] {
+      std::lock_guard<std::mutex> lock(mutex);
+      return gait.MatchedReaders() > 0 && head.MatchedReaders() > 0 && clock >= 0 && have_pose;
+    };
+    if (!WaitUntil(connected, 15.0)) {
       std::fprintf(stderr, "evogait-nao-client: no evogait-robot on DDS domain %d (is it running?)\n", domain);
       return 3;
     }
@@ -101,6 +107,7 @@ int main(int argc, char** argv) {
     walk.ankle_pitch_offset_deg(g.ankle_pitch_offset_deg);
     walk.swing_amplitude(g.swing_amplitude);
     gait.Write(walk);
+    gait.WaitForAcknowledgments(5.0);
     em::HeadCommand_ turn;
     turn.mode(0);
     turn.yaw(head_yaw);

@@ -67,4 +67,9 @@ best genome: $out/best.json
 replay:      $bin/evogait-sim evaluate --db "$db" --evaluation $best_id
 trajectory:  $out/best-trajectory.json (torso pose and joint angles at 50 Hz)
 API docs:    docs/api.md; logs: $out/*.log
+
+The live robot (docs/robot.md): a simulated Nao on DDS, in ROS 2's topics and types
+  export FASTRTPS_DEFAULT_PROFILES_FILE=$EVOGAIT_ROOT/config/dds/loopback.xml
+  $bin/evogait-robot &                                   # real time; --lockstep, --speed K
+  $bin/evogait-nao-client --genome $out/best.json --seconds 5 --png $out/top.png
 MSG

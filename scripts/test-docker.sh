@@ -34,7 +34,7 @@ timeout_s="${EVOGAIT_DOCKER_TIMEOUT:-600}"
 discovery="${EVOGAIT_DOCKER_DISCOVERY:-0}"
 mirror="${EVOGAIT_DEBIAN_MIRROR:-http://deb.debian.org/debian}"
 tag="${EVOGAIT_TAG:-latest}"
-targets=(builder gateway evolution simulator discovery-server)
+targets=(builder gateway evolution simulator robot discovery-server)
 project="evogait-test-$$"
 volume="$project-data"
 
@@ -410,5 +410,12 @@ users=$(for c in $(compose ps -q); do docker exec "$c" id -un; done | sort | uni
 log "gateway container: $health; users in the containers: $users"
 [[ $users != *root* ]] || fail "a container runs as root"
 
-log "PASS: images built, stack up on $network networking (DDS: ${dds%%[ ,]*}), experiment $id completed with 12 stored evaluations, its best cross-checked in MuJoCo"
+# The live robot's cameras render in its container, in software (Mesa's llvmpipe through EGL).
+snap=$(docker run --rm --network none "evogait/robot:$tag" bash -c \
+  'evogait-robot --snapshot /tmp/top.png 2>&1 && head -c 8 /tmp/top.png | od -An -tx1' 2>&1) ||
+  fail "evogait-robot --snapshot in the robot image failed: $snap"
+[[ $snap == *"89 50 4e 47 0d 0a 1a 0a"* ]] || fail "the robot image's snapshot is not a PNG: $snap"
+log "robot image: a camera frame rendered in the container ($(grep -o 'llvmpipe[^)]*)' <<<"$snap" | head -n 1 || echo "device unknown"))"
+
+log "PASS: images built, stack up on $network networking (DDS: ${dds%%[ ,]*}), experiment $id completed with 12 stored evaluations, its best cross-checked in MuJoCo, the robot's cameras render in its image"
 exit 0

@@ -22,4 +22,4 @@ set_source_files_properties(distributed_test.cpp PROPERTIES COMPILE_OPTIONS -Wno
 
 evogait_add_test(robot_service_tests SOURCES robot_test.cpp LIBS evogait_dds evogait_ros2_msgs evogait_sim)
 target_compile_definitions(robot_service_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")
-add_dependencies(robot_service_tests evogait-robot)
+add_dependencies(robot_service_tests evogait-robot evogait-nao-client)

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include "evogait/common/json_fields.h"
 #include "evogait/dds/participant.h"
@@ -354,6 +355,29 @@ TEST_F(RobotTest, BadCommandsAreRefusedAndTheRobotKeepsRunning) {
   c.SetAngles({"HeadYaw"}, {0.3}, 1.0);  // a valid command still works
   ASSERT_TRUE(WaitFor([&] { return std::abs(JointAngle(c.joints.last(), "HeadYaw") - 0.3) < 0.01; }, 10.0));
   EXPECT_EQ(robot_.Terminate(), 0);
+}
+
+// The example client walks a running robot from a genome file, prints the torso pose as it
+// goes and saves a top-camera frame as PNG.
+TEST_F(RobotTest, ExampleClientWalksTheRobotAndSavesAFrame) {
+  StartRobot({"--speed", "2"});
+  const std::string png = (dir_ / "top.png").string();
+  const RunResult r = RunCommand("FASTRTPS_DEFAULT_PROFILES_FILE=" + std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) +
+                                 "/config/dds/loopback.xml " + BinDir() + "/evogait-nao-client --domain " +
+                                 std::to_string(TestDomain()) + " --genome " + EVOGAIT_SOURCE_DIR_FOR_TESTS +
+                                 "/config/genomes/walking.json --seconds 3 --png " + png);
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out << ReadAll(Log("robot"));
+  std::vector<double> xs;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    const auto at = line.find("torso x ");
+    if (at != std::string::npos) xs.push_back(std::stod(line.substr(at + 8)));
+  }
+  ASSERT_GE(xs.size(), 5u) << r.out;
+  EXPECT_GT(xs.back() - xs.front(), 0.05) << r.out;
+  const std::string bytes = ReadAll(png);
+  ASSERT_GT(bytes.size(), 8u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
 }
 
 // What ROS 2 tools look for, read through the DDS API's discovery: topic names "rt/...", and
