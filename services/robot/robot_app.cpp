@@ -280,6 +280,14 @@ RobotApp::RobotApp(RobotConfig config, std::shared_ptr<const sim::SimModel> mode
         cv_.notify_all();
       });
   if (config_.cameras) cameras_ = std::make_unique<Cameras>(*this);
+  // The URDF links welded into a body (soles, camera frames): fixed in their body's frame.
+  for (const auto& b : model_->tree().bodies)
+    for (std::size_t k = 1; k < b.merged_links.size(); ++k)
+      fixed_links_.push_back({b.name, b.merged_links[k],
+                              robot::LinkInBody(model_->robot(), model_->tree(), model_->held_angles_rad(), b.merged_links[k])});
+  const Eigen::Isometry3d optical = render::OpticalFrame(Eigen::Isometry3d::Identity());
+  fixed_links_.push_back({"CameraTop_frame", "CameraTop_optical_frame", optical});
+  fixed_links_.push_back({"CameraBottom_frame", "CameraBottom_optical_frame", optical});
 }
 
 RobotApp::~RobotApp() {
@@ -365,15 +373,7 @@ void RobotApp::Publish(bool new_tick) {
     const auto parent = static_cast<std::size_t>(bodies[b].parent);
     tf.transforms().push_back(Transform(t, bodies[parent].name, bodies[b].name, poses[parent].inverse() * poses[b]));
   }
-  if (cameras_) {
-    const std::string head = bodies[static_cast<std::size_t>(cameras_->head_body)].name;
-    tf.transforms().push_back(Transform(t, head, "CameraTop_frame", cameras_->top_in_head));
-    tf.transforms().push_back(Transform(t, head, "CameraBottom_frame", cameras_->bottom_in_head));
-    tf.transforms().push_back(
-        Transform(t, "CameraTop_frame", "CameraTop_optical_frame", render::OpticalFrame(Eigen::Isometry3d::Identity())));
-    tf.transforms().push_back(Transform(t, "CameraBottom_frame", "CameraBottom_optical_frame",
-                                        render::OpticalFrame(Eigen::Isometry3d::Identity())));
-  }
+  for (const auto& [body, link, in_body] : fixed_links_) tf.transforms().push_back(Transform(t, body, link, in_body));
   dds_->tf.Write(tf);
 
   if (cameras_ && new_tick) {

@@ -81,6 +81,11 @@ class RobotApp {
   std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<std::pair<std::string, Command>> commands_;
+  struct FixedLink {
+    std::string body, link;
+    Eigen::Isometry3d in_body;
+  };
+  std::vector<FixedLink> fixed_links_;  // published on /tf with every tick
   long long steps_granted_ = 0;  // lockstep: control periods asked for and not yet run
   std::atomic<bool> stop_{false};
 };

@@ -100,6 +100,38 @@ TEST(Renderer, NearerShapesHideFartherOnes) {
   }
 }
 
+// The cameras see the robot's own body: its boxes drawn at their poses cover the pixels
+// where they project, in the body's colour (a shin box seen from a camera above and in front).
+TEST(Renderer, DrawsTheRobotsBodies) {
+  robot::BodyTree tree;
+  robot::Body shin;
+  shin.name = "LTibia";
+  robot::CollisionShape box;
+  box.box_size_m = Eigen::Vector3d(0.06, 0.06, 0.09);
+  shin.collisions.push_back(box);
+  shin.collision_links.push_back("LTibia");
+  tree.bodies.push_back(shin);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(0.5, 0.0, 0.1);
+  Scene s;
+  AddSplField(s);
+  AddRobot(tree, {pose}, s);
+  Camera c;
+  Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();
+  cam.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);
+  cam.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pitched down
+  c.optical_in_world = OpticalFrame(cam);
+  const auto img = Shared().Render(s, c);
+  const auto at = *Project(c, pose.translation() + Eigen::Vector3d(-0.03, 0, 0));  // the face towards the camera
+  const auto p = Pixel(img, c, static_cast<int>(at.x()), static_cast<int>(at.y()));
+  EXPECT_GT(p[0], 90);  // grey, not green carpet
+  EXPECT_NEAR(p[0], p[1], 20);
+  EXPECT_NEAR(p[1], p[2], 20);
+  const auto beside = *Project(c, Eigen::Vector3d(0.5, 0.3, 0.0));
+  const auto carpet = Pixel(img, c, static_cast<int>(beside.x()), static_cast<int>(beside.y()));
+  EXPECT_GT(carpet[1], carpet[0] + 30);  // green
+}
+
 TEST(Renderer, RefusesBadSizes) {
   Camera c = LookingAlongX();
   c.width = 0;

@@ -77,6 +77,8 @@ class Client {
                        [this](const sn::JointState_& j, const auto&) { joints.Add(j); }),
         pose_reader_(p_, Ros2Topic("/nao/pose"), QosClass::kRos2,
                      [this](const gm::PoseStamped_& m, const auto&) { poses.Add(m); }),
+        tf_reader_(p_, Ros2Topic("/tf"), QosClass::kRos2,
+                   [this](const tf2_msgs::msg::dds_::TFMessage_& m, const auto&) { tfs.Add(m); }),
         status_reader_(p_, Ros2Topic("/nao/status"), QosClass::kRos2,
                        [this](const sm::String_& m, const auto&) { status.Add(m.data()); }),
         image_reader_(p_, Ros2Topic("/nao/camera/top/image_raw"), QosClass::kRos2,
@@ -139,6 +141,7 @@ class Client {
 
   Latest<sn::JointState_> joints;
   Latest<gm::PoseStamped_> poses;
+  Latest<tf2_msgs::msg::dds_::TFMessage_> tfs;
   Latest<std::string> status;
   Latest<sn::Image_> images;
   Latest<sn::CameraInfo_> infos;
@@ -154,6 +157,7 @@ class Client {
   evogait::dds::Reader<rosgraph_msgs::msg::dds_::Clock_, rosgraph_msgs::msg::dds_::Clock_PubSubType> clock_reader_;
   evogait::dds::Reader<sn::JointState_, sn::JointState_PubSubType> joints_reader_;
   evogait::dds::Reader<gm::PoseStamped_, gm::PoseStamped_PubSubType> pose_reader_;
+  evogait::dds::Reader<tf2_msgs::msg::dds_::TFMessage_, tf2_msgs::msg::dds_::TFMessage_PubSubType> tf_reader_;
   evogait::dds::Reader<sm::String_, sm::String_PubSubType> status_reader_;
   evogait::dds::Reader<sn::Image_, sn::Image_PubSubType> image_reader_;
   evogait::dds::Reader<sn::CameraInfo_, sn::CameraInfo_PubSubType> info_reader_;
@@ -248,6 +252,36 @@ TEST_F(RobotTest, JointStatesCarryEveryJointByName) {
   EXPECT_EQ(j.position().size(), j.name().size());
   EXPECT_EQ(j.velocity().size(), j.name().size());
   EXPECT_EQ(j.effort().size(), j.name().size());
+}
+
+// /tf holds every URDF link (read here from its text) and the cameras' optical frames, each
+// once, in one tree rooted at odom, whose torso transform is /nao/pose.
+TEST_F(RobotTest, TfCarriesEveryLinkInOneTree) {
+  StartRobot({"--lockstep", "--no-cameras"});
+  Client c;
+  ASSERT_TRUE(WaitFor([&] { return c.tfs.size() > 0 && c.poses.size() > 0; }, 15.0)) << ReadAll(Log("robot"));
+  const std::string urdf = ReadAll(std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/models/nao/nao_h25_v5.urdf");
+  std::set<std::string> expected = {"CameraTop_optical_frame", "CameraBottom_optical_frame"};
+  const std::regex link("<link name=\"([A-Za-z_]+)\"");
+  for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), link); it != std::sregex_iterator(); ++it)
+    expected.insert((*it)[1]);
+  const auto tf = c.tfs.last();
+  std::map<std::string, std::string> parent;
+  for (const auto& t : tf.transforms()) {
+    EXPECT_TRUE(parent.emplace(t.child_frame_id(), t.header().frame_id()).second) << t.child_frame_id();
+    if (t.child_frame_id() == "torso") {
+      EXPECT_EQ(t.header().frame_id(), "odom");
+      EXPECT_NEAR(t.transform().translation().z(), c.poses.last().pose().position().z(), 1e-3);
+    }
+  }
+  std::set<std::string> children;
+  for (const auto& [child, p] : parent) children.insert(child);
+  EXPECT_EQ(children, expected);
+  for (const auto& [child, p] : parent) {  // every chain ends at odom
+    std::string f = child;
+    for (int depth = 0; depth < 20 && f != "odom"; ++depth) f = parent.count(f) ? parent[f] : "?";
+    EXPECT_EQ(f, "odom") << child;
+  }
 }
 
 // In lockstep, a head yaw of +0.5 rad is reached no faster than the joint's speed allows (its
