@@ -27,6 +27,25 @@ ensure_packages() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# The dashboard (web/): its npm dependencies, locked in web/package-lock.json, and the bundle the
+# gateway serves (build/web). Node.js and npm come from Debian when the machine has none.
+build_web() {
+  if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+    log "installing Node.js and npm from Debian (for the dashboard)"
+    local sudo=""
+    [ "$(id -u)" -ne 0 ] && sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends nodejs npm
+  fi
+  local web="$EVOGAIT_ROOT/web"
+  if [ ! -d "$web/node_modules" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
+    log "installing the dashboard's npm packages (web/package-lock.json)"
+    (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+  log "bundling the dashboard into $EVOGAIT_BUILD/web"
+  (cd "$web" && EVOGAIT_WEB_OUT="$EVOGAIT_BUILD/web" node build.mjs)
+}
+
 build_project() {
   local jobs
   jobs="$(nproc 2>/dev/null || echo 2)"
@@ -34,4 +53,5 @@ build_project() {
   cmake -S "$EVOGAIT_ROOT" -B "$EVOGAIT_BUILD" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
   log "building (binaries go to $EVOGAIT_BUILD/bin)"
   cmake --build "$EVOGAIT_BUILD" -j "$jobs"
+  build_web
 }

@@ -46,3 +46,6 @@ if(EVOGAIT_GATEWAY_LOCAL)
   target_compile_definitions(evogait-gateway PRIVATE EVOGAIT_GATEWAY_LOCAL=1)
 endif()
 evogait_target_defaults(evogait-gateway)
+
+# The dashboard (web/, bundled by npm run build into build/web), unless EVOGAIT_WEB or --web.
+target_compile_definitions(evogait-gateway PRIVATE EVOGAIT_WEB_DIR="${CMAKE_BINARY_DIR}/web")

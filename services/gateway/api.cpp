@@ -6,6 +6,9 @@
 #include <httplib.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <mutex>
 #include <atomic>
@@ -81,13 +84,17 @@ struct Gateway::Impl {
     const std::string id = "([^/]+)";
     auto add = [&](const char* method, const std::string& regex, const char* label, Handler h) {
       routes.push_back({method, std::regex("/api/v1" + regex), std::string("/api/v1") + label,
-                        std::string(method) == "POST", h});
+                        std::string(method) != "GET", h});
     };
     add("GET", "/experiments", "/experiments", &Impl::ListExperiments);
     add("POST", "/experiments", "/experiments", &Impl::SubmitExperiment);
     add("GET", "/experiments/" + id, "/experiments/{id}", &Impl::GetExperiment);
+    add("DELETE", "/experiments/" + id, "/experiments/{id}", &Impl::DeleteExperiment);
     add("POST", "/experiments/" + id + "/cancel", "/experiments/{id}/cancel",
         &Impl::CancelExperiment);
+    add("POST", "/experiments/" + id + "/resume", "/experiments/{id}/resume",
+        &Impl::ResumeExperiment);
+    add("GET", "/experiments/" + id + "/series", "/experiments/{id}/series", &Impl::Series);
     add("GET", "/experiments/" + id + "/generations", "/experiments/{id}/generations",
         &Impl::Generations);
     add("GET", "/experiments/" + id + "/evaluations", "/experiments/{id}/evaluations",
@@ -97,6 +104,8 @@ struct Gateway::Impl {
     add("POST", "/evaluations", "/evaluations", &Impl::Evaluate);
     add("GET", "/evaluations/" + id, "/evaluations/{id}", &Impl::GetEvaluation);
     add("GET", "/evaluations/" + id + "/export", "/evaluations/{id}/export", &Impl::Export);
+    add("GET", "/evaluations/" + id + "/trajectory", "/evaluations/{id}/trajectory", &Impl::TrajectoryOf);
+    add("GET", "/robot", "/robot", &Impl::Robot);
     add("POST", "/evaluations/" + id + "/crosscheck", "/evaluations/{id}/crosscheck", &Impl::CrosscheckEvaluation);
     add("GET", "/workers", "/workers", &Impl::Workers);
     add("GET", "/healthz", "/healthz", &Impl::Healthz);
@@ -112,9 +121,38 @@ struct Gateway::Impl {
     return "unmatched";
   }
 
+  // The dashboard's files under web_dir: "/" is index.html; no listing, nothing outside it.
+  // Its files are not content-hashed, so browsers revalidate them (Cache-Control: no-cache).
+  void ServeWeb(const httplib::Request& req, httplib::Response& res) {
+    std::string path = req.path == "/" ? "/index.html" : req.path;
+    if (path.find("..") != std::string::npos || path.find('\\') != std::string::npos)
+      throw HttpError(404, "no file " + req.path);
+    if (options.web_dir.empty() || !std::filesystem::exists(std::filesystem::path(options.web_dir) / "index.html"))
+      throw HttpError(404, "the dashboard is not built here: scripts/demo.sh builds it (web/, npm run build)");
+    const std::filesystem::path file = std::filesystem::path(options.web_dir) / path.substr(1);
+    if (!std::filesystem::is_regular_file(file)) throw HttpError(404, "no file " + req.path);
+    static const std::map<std::string, std::string> types = {
+        {".html", "text/html; charset=utf-8"}, {".js", "text/javascript; charset=utf-8"},
+        {".css", "text/css; charset=utf-8"},   {".svg", "image/svg+xml"},
+        {".png", "image/png"},                 {".json", "application/json"},
+        {".map", "application/json"},          {".ico", "image/x-icon"}};
+    const auto it = types.find(file.extension().string());
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    res.status = 200;
+    res.set_header("Cache-Control", "no-cache");
+    res.set_header("X-Content-Type-Options", "nosniff");
+    res.set_content(ss.str(), it != types.end() ? it->second : "application/octet-stream");
+  }
+
   void Dispatch(const httplib::Request& req, httplib::Response& res) {
     try {
       const std::string method = req.method == "HEAD" ? "GET" : req.method;
+      if (method == "GET" && req.path.rfind("/api/", 0) != 0) {
+        ServeWeb(req, res);
+        return;
+      }
       std::set<std::string> allowed;
       for (const auto& r : routes) {
         std::smatch m;
@@ -123,7 +161,7 @@ struct Gateway::Impl {
         if (r.method != method) continue;
         if (r.mutating) {
           Authorize(req);
-          RequireJsonContentType(req);
+          if (method == "POST") RequireJsonContentType(req);
         }
         Args args;
         for (std::size_t i = 1; i < m.size(); ++i) args.push_back(m[i].str());
@@ -255,6 +293,95 @@ struct Gateway::Impl {
       // The evolution service also sees the status when it polls.
     }
     SendJson(res, 200, body);
+  }
+
+  // Queues a failed or cancelled experiment again. The evolution service replays its stored
+  // evaluations into a fresh optimiser with the same seed and carries on (docs/evolution.md).
+  void ResumeExperiment(const httplib::Request& req, httplib::Response& res, const Args& args) {
+    const QueryParams q(req, {});
+    const std::int64_t id = ParseId(args[0]);
+    json body;
+    {
+      auto s = pool.Acquire();
+      if (!s->Transition(id, {store::ExperimentStatus::kFailed, store::ExperimentStatus::kCancelled},
+                         store::ExperimentStatus::kQueued)) {
+        const auto row = RequireExperiment(*s, id);
+        throw HttpError(409, "experiment " + std::to_string(id) + " is " + std::string(store::ToString(row.status)) +
+                                 ": only failed or cancelled experiments resume");
+      }
+      body = ExperimentDetail(*s, RequireExperiment(*s, id));
+    }
+    try {
+      farm.NotifySubmitted(id);
+    } catch (...) {
+      // The evolution service also finds it when it polls.
+    }
+    SendJson(res, 200, body);
+  }
+
+  // Deletes a finished experiment with every row it has; a queued or running one must be
+  // cancelled first.
+  void DeleteExperiment(const httplib::Request& req, httplib::Response& res, const Args& args) {
+    const QueryParams q(req, {});
+    const std::int64_t id = ParseId(args[0]);
+    auto s = pool.Acquire();
+    if (!s->DeleteExperiment(id, {store::ExperimentStatus::kCompleted, store::ExperimentStatus::kCancelled,
+                                  store::ExperimentStatus::kFailed})) {
+      const auto row = RequireExperiment(*s, id);
+      throw HttpError(409, "experiment " + std::to_string(id) + " is " + std::string(store::ToString(row.status)) +
+                               ": cancel it before deleting it");
+    }
+    {
+      std::lock_guard<std::mutex> lock(trajectory_mutex);
+      trajectories.clear();
+    }
+    res.status = 204;
+  }
+
+  // Columns of chosen fields for every evaluation of an experiment, or an even subsample of
+  // them for large experiments (?max_points, default 5000; the best evaluation is always in).
+  void Series(const httplib::Request& req, httplib::Response& res, const Args& args) {
+    const QueryParams q(req, {"fields", "max_points"});
+    const std::int64_t id = ParseId(args[0]);
+    const auto fields_text = q.Get("fields").value_or("fitness,speed_mps,lateral_deviation_m");
+    std::vector<std::string> fields;
+    for (std::size_t start = 0; start <= fields_text.size();) {
+      const auto comma = fields_text.find(',', start);
+      const auto end = comma == std::string::npos ? fields_text.size() : comma;
+      if (end > start) fields.push_back(Trim(fields_text.substr(start, end - start)));
+      start = end + 1;
+    }
+    if (fields.empty() || fields.size() > 32) throw HttpError(400, "fields: name 1 to 32 fields");
+    const auto max_points = static_cast<long long>(q.Number("max_points").value_or(5000));
+    if (max_points < 10 || max_points > 1000000) throw HttpError(400, "max_points: must be in [10, 1000000]");
+    auto s = pool.Acquire();
+    RequireExperiment(*s, id);
+    store::EvaluationQuery all;
+    all.order_by = "id";
+    all.limit = 100000000;
+    const auto rows = s->Evaluations(id, all);
+    const auto total = static_cast<long long>(rows.size());
+    const long long step = std::max(1LL, (total + max_points - 1) / max_points);
+    const auto best = s->Best(id);
+    json columns = json::object();
+    for (const auto& f : fields) columns[f] = json::array();
+    json ids = json::array();
+    for (long long i = 0; i < total; ++i) {
+      const auto& r = rows[static_cast<std::size_t>(i)];
+      if (i % step != 0 && !(best && best->id == r.id)) continue;
+      const json e = experiment::EvaluationToJson(r);
+      ids.push_back(r.id);
+      for (const auto& f : fields) {
+        const json* v = nullptr;
+        if (e.contains(f)) v = &e[f];
+        else if (e.contains("indicators") && e["indicators"].contains(f)) v = &e["indicators"][f];
+        else if (e.contains("genome") && e["genome"].contains(f)) v = &e["genome"][f];
+        if (!v) throw HttpError(400, "fields: \"" + f + "\" is not an evaluation field, indicator or gene");
+        columns[f].push_back(*v);
+      }
+    }
+    SendJson(res, 200, {{"experiment_id", id}, {"total", total}, {"step", step}, {"count", ids.size()},
+                        {"ids", ids}, {"columns", columns}});
   }
 
   // The objectives, the hypervolume of every generation's front, and one generation's front
@@ -466,6 +593,69 @@ struct Gateway::Impl {
     SendJson(res, 201, CrosscheckToJson(stored.back()));
   }
 
+  // A stored evaluation's trial again, recorded (torso pose and leg joints at 50 Hz) on a
+  // worker: the trial is deterministic, so its indicators are the stored ones (for a robust
+  // evaluation, whose stored indicators are its worst condition's, this is the nominal trial).
+  // The servo targets the CPG gave are added for each frame. Kept for the gateway's lifetime.
+  void TrajectoryOf(const httplib::Request& req, httplib::Response& res, const Args& args) {
+    const QueryParams q(req, {});
+    const std::int64_t id = ParseId(args[0]);
+    {
+      std::lock_guard<std::mutex> lock(trajectory_mutex);
+      const auto it = trajectories.find(id);
+      if (it != trajectories.end()) {
+        SendJson(res, 200, it->second);
+        return;
+      }
+    }
+    gait::Genome genome;
+    sim::TrialOptions trial;
+    json stored;
+    bool robust = false;
+    {
+      auto s = pool.Acquire();
+      const auto row = s->GetEvaluation(id);
+      if (!row) throw HttpError(404, "evaluation " + std::to_string(id) + " does not exist");
+      genome = gait::FromVector(row->genes);
+      trial = StoredTrialOptions(*s, *row);
+      robust = experiment::StoredConfig(RequireExperiment(*s, row->experiment_id)).robust.conditions > 0;
+      stored = experiment::EvaluationToJson(*row)["indicators"];
+    }
+    const FarmEvaluation run = farm.Evaluate(genome, trial, true, options.evaluation_timeout_s);
+    if (!run.trajectory) throw Error(ErrorCode::kInternal, "trajectory: the worker returned no trajectory");
+    json traj = *run.trajectory;
+    const sim::Trajectory t = sim::TrajectoryFromJson(traj, "trajectory");
+    const gait::GaitPattern pattern = gait::MakePattern(genome);
+    json targets = json::array();
+    for (const auto& f : t.frames) {
+      const double gait_t = f.t_s - t.gait_start_s;
+      targets.push_back(gait_t < 0 ? gait::NeutralPosture() : gait::BlendedTargets(pattern, gait_t, trial.blend_s));
+    }
+    traj["targets_rad"] = targets;
+    const json indicators = sim::ToJson(run.result);
+    json body = {{"evaluation_id", id},
+                 {"engine", sim::ToString(trial.engine)},
+                 {"genome", gait::ToJson(genome)},
+                 {"trajectory", traj},
+                 {"indicators", indicators},
+                 {"robust", robust},
+                 {"matches_stored", indicators == stored}};
+    {
+      std::lock_guard<std::mutex> lock(trajectory_mutex);
+      if (trajectories.size() >= 64) trajectories.erase(trajectories.begin());
+      trajectories[id] = body;
+    }
+    SendJson(res, 200, body);
+  }
+
+  // The robot as the dashboard draws it: every URDF link with its boxes, every joint with its
+  // origin, axis and limits, and the posture the trials hold the arms and head in.
+  void Robot(const httplib::Request& req, httplib::Response& res, const Args&) {
+    const QueryParams q(req, {});
+    if (!robot) throw Error(ErrorCode::kUnavailable, "robot: " + robot_error);
+    SendJson(res, 200, RobotModelToJson(*robot));
+  }
+
   // A stored evaluation's gait for a real Nao (docs/api.md).
   void Export(const httplib::Request& req, httplib::Response& res, const Args& args) {
     const QueryParams q(req, {"format", "duration_s", "rate_hz"});
@@ -560,6 +750,8 @@ struct Gateway::Impl {
   std::vector<Route> routes;
   gateway::Metrics metrics;
   std::unique_ptr<robot::RobotModel> robot;  // joint limits for exports; null without a model
+  std::mutex trajectory_mutex;
+  std::map<std::int64_t, json> trajectories;  // GET /evaluations/{id}/trajectory, by evaluation
   std::string robot_error;
   std::mutex cache_mutex;
   std::map<std::int64_t, std::pair<std::int64_t, std::string>> generations_cache;  // id -> (count, body)

@@ -22,7 +22,10 @@ struct GatewayOptions {
   std::string model_path;  // the robot URDF, for the joint limits of exports; empty: no exports
   std::string bind_address = "127.0.0.1";
   int port = 8080;           // 0 = an ephemeral port chosen at Start()
-  std::string bearer_token;  // empty = no authentication on POST routes
+  std::string bearer_token;  // empty = no authentication on POST and DELETE routes
+  // The dashboard's files (web/, built into build/web), served at "/"; empty or missing: the
+  // dashboard answers 404 with how to build it.
+  std::string web_dir;
   std::size_t max_body_bytes = 1 << 20;
   double evaluation_timeout_s = 120;  // POST /evaluations: how long the farm may take
   // Connections: each one being read holds a thread; a silent or slow client is dropped after

@@ -52,7 +52,9 @@ int main(int argc, char** argv) {
   cli.add_option("--db", options.db_path, "SQLite database file (created if missing)")->required();
   cli.add_option("--port", options.port, "TCP port (0: any free port)")->check(CLI::Range(0, 65535))->capture_default_str();
   cli.add_option("--bind", options.bind_address, "address to bind")->capture_default_str();
-  cli.add_option("--token", options.bearer_token, "bearer token required by POST endpoints");
+  cli.add_option("--token", options.bearer_token, "bearer token required by POST and DELETE endpoints");
+  options.web_dir = std::getenv("EVOGAIT_WEB") ? std::getenv("EVOGAIT_WEB") : EVOGAIT_WEB_DIR;
+  cli.add_option("--web", options.web_dir, "the dashboard's built files, served at / (EVOGAIT_WEB)")->capture_default_str();
   options.model_path = evogait::robot::DefaultUrdfPath();
   cli.add_option("--model", options.model_path, "robot URDF, for the joint limits of exports (EVOGAIT_MODEL)")
       ->capture_default_str();

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "evogait/gait/cpg.h"
 #include "evogait/sim/indicator_table.h"
+#include "evogait/sim/sim_model.h"
 
 namespace evogait::gateway {
 namespace {
@@ -102,6 +104,53 @@ json WorkerToJson(const WorkerInfo& w) {
           {"completed", w.completed},
           {"evaluations_per_s", w.evaluations_per_s},
           {"last_seen_s_ago", w.last_seen_s_ago}};
+}
+
+namespace {
+nlohmann::json PoseToJson(const Eigen::Isometry3d& t) {
+  const Eigen::Quaterniond q(t.linear());
+  return {{"xyz", {t.translation().x(), t.translation().y(), t.translation().z()}},
+          {"wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+}  // namespace
+
+nlohmann::json RobotModelToJson(const robot::RobotModel& m) {
+  nlohmann::json links = nlohmann::json::array();
+  for (const auto& l : m.links()) {
+    nlohmann::json boxes = nlohmann::json::array();
+    for (const auto& c : l.collisions) {
+      Eigen::Vector3d size = c.box_size_m;
+      if (c.type == robot::ShapeType::kSphere) size = Eigen::Vector3d::Constant(2 * c.radius_m);
+      if (c.type == robot::ShapeType::kCylinder) size = Eigen::Vector3d(2 * c.radius_m, 2 * c.radius_m, c.length_m);
+      nlohmann::json b = PoseToJson(c.pose);
+      b["size_m"] = {size.x(), size.y(), size.z()};
+      boxes.push_back(b);
+    }
+    links.push_back({{"name", l.name}, {"boxes", boxes}});
+  }
+  nlohmann::json joints = nlohmann::json::array();
+  for (const auto& j : m.joints()) {
+    nlohmann::json o = {{"name", j.name},
+                        {"type", j.type == robot::JointType::kRevolute ? "revolute" : "fixed"},
+                        {"parent", m.links()[static_cast<std::size_t>(j.parent_link)].name},
+                        {"child", m.links()[static_cast<std::size_t>(j.child_link)].name},
+                        {"origin", PoseToJson(j.origin)},
+                        {"axis", {j.axis.x(), j.axis.y(), j.axis.z()}}};
+    if (j.type == robot::JointType::kRevolute) {
+      o["lower_rad"] = j.lower_rad;
+      o["upper_rad"] = j.upper_rad;
+    }
+    joints.push_back(o);
+  }
+  nlohmann::json legs = nlohmann::json::array();
+  for (std::size_t j = 0; j < gait::kLegJointCount; ++j) legs.push_back(gait::LegJointName(static_cast<gait::LegJoint>(j)));
+  return {{"name", m.name()},
+          {"root", m.links()[static_cast<std::size_t>(m.root_link())].name},
+          {"links", links},
+          {"joints", joints},
+          {"held_posture_rad", sim::HeldArmPosture()},
+          {"neutral_posture_rad", gait::NeutralPosture()},
+          {"trajectory_joints", legs}};
 }
 
 std::vector<std::string> EvaluationCsvColumns() {

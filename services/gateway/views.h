@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "evogait/robot/robot_model.h"
 #include "evogait/store/store.h"
 #include "farm.h"
 
@@ -17,6 +18,11 @@ nlohmann::json ExperimentBrief(const store::ExperimentRow& r);
 nlohmann::json ExperimentDetail(const store::Store& s, const store::ExperimentRow& r);
 nlohmann::json GenerationToJson(const store::GenerationRow& g);
 nlohmann::json WorkerToJson(const WorkerInfo& w);
+
+// The robot as the dashboard draws it (GET /robot): links with their boxes, joints with origin
+// (xyz, quaternion wxyz), axis and limits, the trials' held posture of arms and head, and the
+// order of the leg joints in trajectories.
+nlohmann::json RobotModelToJson(const robot::RobotModel& m);
 
 // The CSV header line's columns: identity, genes, every indicator, bookkeeping.
 std::vector<std::string> EvaluationCsvColumns();

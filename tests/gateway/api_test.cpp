@@ -13,6 +13,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -752,7 +753,12 @@ TEST_F(GatewayTest, OpenApiDescribesEveryRoute) {
       {"/experiments", "get"},
       {"/experiments", "post"},
       {"/experiments/{id}", "get"},
+      {"/experiments/{id}", "delete"},
       {"/experiments/{id}/cancel", "post"},
+      {"/experiments/{id}/resume", "post"},
+      {"/experiments/{id}/series", "get"},
+      {"/evaluations/{id}/trajectory", "get"},
+      {"/robot", "get"},
       {"/experiments/{id}/generations", "get"},
       {"/experiments/{id}/evaluations", "get"},
       {"/experiments/{id}/best", "get"},
@@ -769,7 +775,7 @@ TEST_F(GatewayTest, OpenApiDescribesEveryRoute) {
     ASSERT_TRUE(doc["paths"][path].contains(method)) << method << " " << path;
     EXPECT_TRUE(doc["paths"][path][method].contains("responses")) << method << " " << path;
   }
-  EXPECT_EQ(doc["paths"].size(), 15u);
+  EXPECT_EQ(doc["paths"].size(), 19u);
   std::function<void(const json&)> check_refs = [&](const json& j) {
     if (j.is_object()) {
       if (j.contains("$ref")) {
@@ -880,9 +886,10 @@ TEST_F(GatewayTest, BadInputsAreRejectedWithoutChanges) {
        "limit: must be an integer in [1, 10000]"},
       {"GET", e + "/evaluations?format=xml", "", "", 400, "format"},
       {"GET", "/api/v1/nowhere", "", "", 404, "no route"},
-      {"GET", "/", "", "", 404, "no route"},
+      {"GET", "/", "", "", 404, "dashboard is not built"},
       {"GET", "/api/v1/experiments/", "", "", 404, "no route"},
-      {"DELETE", e, "", "", 405, "not allowed"},
+      {"DELETE", e, "", "", 409, "cancel it before deleting"},
+      {"DELETE", e + "/cancel", "", "", 405, "not allowed"},
       {"PUT", "/api/v1/experiments", SmallExperiment().dump(), "application/json", 405,
        "not allowed"},
       {"GET", "/api/v1/evaluations", "", "", 405, "not allowed"},
@@ -1229,4 +1236,150 @@ TEST_F(GatewayTest, EvaluateOnEitherEngine) {
   ExpectJsonError(Post("/api/v1/evaluations", {{"genome", WalkingGenome()}, {"engine", "ode"}}), 400, "engine");
 }
 
+}  // namespace evogait::gateway
+
+namespace evogait::gateway {
+namespace {
+
+// The trajectory of a stored evaluation is its trial again: the same indicators as stored (the
+// trial computed here directly), a frame every 20 ms with the CPG's targets, served from the
+// cache the second time; a stored row whose indicators were not that trial's says so.
+TEST_F(GatewayTest, TrajectoryReplaysTheStoredTrial) {
+  json config = SmallExperiment("replayed");
+  const auto id = Insert(config, "completed");
+  sim::TrialOptions o = experiment::ExperimentConfigFromJson(config).trial;
+  o.seed = experiment::TrialSeed(11, 0, 0);
+  store::EvaluationRow row = Row(id, 0, 0, 0.0);
+  const gait::Genome g = gait::FromVector(row.genes);
+  row.result = sim::EvaluateGait(*Nao(), g, o);
+  Db()->InsertEvaluation(row);
+  Db()->InsertEvaluation(Row(id, 0, 1, 0.5));  // made-up indicators
+  const auto stored = Db()->GenerationEvaluations(id, 0);
+  const std::string path = "/api/v1/evaluations/" + std::to_string(stored.at(0).id) + "/trajectory";
+  const auto r = Get(path);
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json j = r.Json();
+  EXPECT_TRUE(j["matches_stored"].get<bool>());
+  EXPECT_FALSE(j["robust"].get<bool>());
+  EXPECT_EQ(j["indicators"]["distance_m"].get<double>(), row.result.indicators.distance_m);
+  const auto& t = j["trajectory"];
+  EXPECT_EQ(t["rate_hz"].get<double>(), 50.0);
+  const auto frames = t["frames"].size();
+  EXPECT_NEAR(static_cast<double>(frames), (o.settle_s + o.duration_s) * 50 + 1, 2);
+  ASSERT_EQ(t["targets_rad"].size(), frames);
+  EXPECT_EQ(t["targets_rad"][0].size(), t["joint_names"].size());
+  // Before the gait the targets are the neutral posture; late in it, the gait's own.
+  EXPECT_EQ(t["targets_rad"][0].get<std::vector<double>>()[gait::Index(gait::LegJoint::kLKneePitch)],
+            gait::NeutralPosture()[gait::Index(gait::LegJoint::kLKneePitch)]);
+  const double t_last = t["frames"][frames - 1]["t_s"].get<double>() - t["gait_start_s"].get<double>();
+  EXPECT_EQ(t["targets_rad"][frames - 1].get<std::vector<double>>()[gait::Index(gait::LegJoint::kLKneePitch)],
+            gait::BlendedTargets(gait::MakePattern(g), t_last, o.blend_s)[gait::Index(gait::LegJoint::kLKneePitch)]);
+  farm_.evaluate_error = ErrorCode::kUnavailable;  // the cache answers without the farm
+  EXPECT_EQ(Get(path).Json(), j);
+  farm_.evaluate_error.reset();
+  const auto other = Get("/api/v1/evaluations/" + std::to_string(stored.at(1).id) + "/trajectory").Json();
+  EXPECT_FALSE(other["matches_stored"].get<bool>());
+  ExpectJsonError(Get("/api/v1/evaluations/999999/trajectory"), 404, "evaluation 999999");
+}
+
+// Resume queues a failed or cancelled experiment again and nudges the evolution service;
+// delete takes a finished experiment and all its rows, and refuses a running one.
+TEST_F(GatewayTest, ResumeAndDelete) {
+  const auto failed = Insert(SmallExperiment("failed"), "failed");
+  const auto r = Call("POST", "/api/v1/experiments/" + std::to_string(failed) + "/resume", "", "");
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(r.Json()["status"], "queued");
+  EXPECT_EQ(Db()->GetExperiment(failed)->status, store::ExperimentStatus::kQueued);
+  ASSERT_FALSE(farm_.submitted.empty());
+  EXPECT_EQ(farm_.submitted.back(), failed);
+  ExpectJsonError(Call("POST", "/api/v1/experiments/" + std::to_string(failed) + "/resume", "", ""), 409,
+                  "only failed or cancelled experiments resume");
+
+  const auto running = Insert(SmallExperiment("running"), "running");
+  Db()->InsertEvaluation(Row(running, 0, 0, 0.5));
+  const std::string before = Snapshot(db_path_);
+  ExpectJsonError(Call("DELETE", "/api/v1/experiments/" + std::to_string(running)), 409, "cancel it before deleting");
+  EXPECT_EQ(Snapshot(db_path_), before);
+  ForceStatus(running, "completed");
+  EXPECT_EQ(Call("DELETE", "/api/v1/experiments/" + std::to_string(running)).status, 204);
+  EXPECT_FALSE(Db()->GetExperiment(running));
+  EXPECT_EQ(Db()->CountAllEvaluations(), 0);
+  ExpectJsonError(Call("DELETE", "/api/v1/experiments/" + std::to_string(running)), 404, "does not exist");
+  EXPECT_TRUE(Db()->GetExperiment(failed));
+
+  StartGateway("sesame");
+  ForceStatus(failed, "failed");
+  ExpectJsonError(Call("DELETE", "/api/v1/experiments/" + std::to_string(failed)), 401, "token");
+  EXPECT_TRUE(Db()->GetExperiment(failed));
+  EXPECT_EQ(Call("DELETE", "/api/v1/experiments/" + std::to_string(failed), "", "", {{"Authorization", "Bearer sesame"}}).status,
+            204);
+}
+
+// Series: every evaluation's chosen fields, or an even subsample that keeps the best.
+TEST_F(GatewayTest, SeriesSubsamplesAndKeepsTheBest) {
+  const auto id = Insert(SmallExperiment("series"), "completed");
+  for (int i = 0; i < 30; ++i) Db()->InsertEvaluation(Row(id, i / 10, i % 10, i == 17 ? 0.99 : 0.01 * i));
+  const std::string base = "/api/v1/experiments/" + std::to_string(id) + "/series";
+  const json all = Get(base + "?fields=fitness,speed_mps,frequency_hz").Json();
+  EXPECT_EQ(all["total"], 30);
+  EXPECT_EQ(all["count"], 30);
+  EXPECT_EQ(all["columns"]["fitness"].size(), 30u);
+  EXPECT_EQ(all["columns"]["speed_mps"][17].get<double>(), 0.99);
+  EXPECT_EQ(all["columns"]["frequency_hz"].size(), 30u);
+  const json some = Get(base + "?fields=fitness&max_points=10").Json();
+  EXPECT_EQ(some["step"], 3);
+  EXPECT_EQ(some["count"], 11);  // ids 0, 3, ..., 27 and the best (17)
+  const auto best = Db()->Best(id)->id;
+  const auto ids = some["ids"].get<std::vector<std::int64_t>>();
+  EXPECT_NE(std::find(ids.begin(), ids.end(), best), ids.end());
+  ExpectJsonError(Get(base + "?fields=fitness,nonsense"), 400, "nonsense");
+  ExpectJsonError(Get(base + "?max_points=2"), 400, "max_points");
+  ExpectJsonError(Get("/api/v1/experiments/999999/series"), 404, "999999");
+}
+
+// The robot for the replay: every URDF link and joint, and the trajectory's joint order.
+TEST_F(GatewayTest, RobotModelForTheReplay) {
+  const json m = Get("/api/v1/robot").Json();
+  const auto urdf = robot::RobotModel::LoadFile(robot::DefaultUrdfPath());
+  EXPECT_EQ(m["links"].size(), urdf.links().size());
+  EXPECT_EQ(m["joints"].size(), urdf.joints().size());
+  EXPECT_EQ(m["root"], "torso");
+  EXPECT_EQ(m["trajectory_joints"].size(), gait::kLegJointCount);
+  EXPECT_EQ(m["trajectory_joints"][0], std::string(gait::LegJointName(static_cast<gait::LegJoint>(0))));
+  for (const auto& l : m["links"])
+    if (l["name"] == "l_ankle") {
+      ASSERT_EQ(l["boxes"].size(), 1u);
+      EXPECT_NEAR(l["boxes"][0]["size_m"][0].get<double>(), 0.162, 1e-12);
+    }
+}
+
+// The dashboard's files are served at / with their types and no-cache; nothing outside them.
+TEST_F(GatewayTest, ServesTheDashboard) {
+  ExpectJsonError(Get("/"), 404, "dashboard is not built");
+  const std::string web = dir_.File("web");
+  std::filesystem::create_directories(web);
+  std::ofstream(web + "/index.html") << "<!doctype html><title>evogait</title>";
+  std::ofstream(web + "/app.js") << "console.log(1);";
+  gateway_.reset();
+  GatewayOptions o;
+  o.db_path = db_path_;
+  o.port = 0;
+  o.web_dir = web;
+  gateway_ = std::make_unique<Gateway>(o, farm_);
+  gateway_->Start();
+  client_ = std::make_unique<httplib::Client>("127.0.0.1", gateway_->port());
+  const auto index = Get("/");
+  EXPECT_EQ(index.status, 200);
+  EXPECT_EQ(index.content_type, "text/html; charset=utf-8");
+  EXPECT_NE(index.body.find("<title>evogait</title>"), std::string::npos);
+  const auto it = index.headers.find("Cache-Control");
+  ASSERT_NE(it, index.headers.end());
+  EXPECT_EQ(it->second, "no-cache");
+  EXPECT_EQ(Get("/app.js").content_type, "text/javascript; charset=utf-8");
+  EXPECT_EQ(Get("/missing.js").status, 404);
+  EXPECT_EQ(Get("/%2e%2e/gateway.sqlite").status, 404);
+  EXPECT_EQ(Get("/api/v1/healthz").status, 200);  // the API is still the API
+}
+
+}  // namespace
 }  // namespace evogait::gateway

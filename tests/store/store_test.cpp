@@ -180,6 +180,35 @@ TEST(Store, EvaluationsAreStoredExactlyOnce) {
   EXPECT_EQ(store->GetExperiment(id)->generations_done, 1);
 }
 
+// Deleting an experiment takes all its rows and leaves the others; a running one is kept.
+TEST(Store, DeleteExperimentTakesAllItsRows) {
+  TempDir dir;
+  const auto path = dir.File("a.sqlite");
+  auto store = Store::Open(path);
+  const auto a = store->CreateExperiment("a", "ga", "{}", 1, 4);
+  const auto b = store->CreateExperiment("b", "ga", "{}", 1, 4);
+  for (auto id : {a, b}) {
+    store->InsertEvaluation(Eval(id, 0, 0, 0.25));
+    store->InsertEvaluation(Eval(id, 0, 1, 0.5));
+    store->InsertGeneration({id, 0, 0.5, 0.4, 0.25, 0.1, 2, ""});
+  }
+  CrosscheckRow c;
+  c.evaluation_id = store->Best(a)->id;
+  c.bullet_json = c.mujoco_json = c.agreement_json = "{}";
+  store->InsertCrosscheck(c);
+  ASSERT_TRUE(store->Transition(a, {ExperimentStatus::kQueued}, ExperimentStatus::kRunning));
+  EXPECT_FALSE(store->DeleteExperiment(a, {ExperimentStatus::kCompleted, ExperimentStatus::kFailed}));
+  EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM evaluations"), 4);
+  ASSERT_TRUE(store->Transition(a, {ExperimentStatus::kRunning}, ExperimentStatus::kFailed, "x"));
+  EXPECT_TRUE(store->DeleteExperiment(a, {ExperimentStatus::kCompleted, ExperimentStatus::kFailed}));
+  EXPECT_FALSE(store->GetExperiment(a));
+  EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM evaluations"), 2);
+  EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM generations"), 1);
+  EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM crosschecks"), 0);
+  EXPECT_EQ(QueryInt(path, std::string("SELECT COUNT(*) FROM evaluations WHERE experiment_id = ").append(std::to_string(b))), 2);
+  EXPECT_THROW(store->DeleteExperiment(a, {ExperimentStatus::kFailed}), Error);
+}
+
 // A foreign key protects evaluations from pointing at a missing experiment.
 TEST(Store, ForeignKeysAreEnforced) {
   TempDir dir;

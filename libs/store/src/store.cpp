@@ -347,6 +347,19 @@ bool Store::Transition(std::int64_t id, std::initializer_list<ExperimentStatus> 
   return false;
 }
 
+bool Store::DeleteExperiment(std::int64_t id, std::initializer_list<ExperimentStatus> from) {
+  std::string in;
+  for (std::size_t i = 0; i < from.size(); ++i) in.append(i ? ", ?" : "?").append(std::to_string(2 + i));
+  Stmt s(impl_->db, "DELETE FROM experiments WHERE id = ?1 AND status IN (" + in + ")");
+  s.Bind(1, id);
+  int i = 2;
+  for (ExperimentStatus f : from) s.Bind(i++, std::string(ToString(f)));
+  s.Step();
+  if (sqlite3_changes(impl_->db) > 0) return true;
+  if (!GetExperiment(id)) throw Error(ErrorCode::kNotFound, "experiment " + std::to_string(id) + " does not exist");
+  return false;
+}
+
 bool Store::InsertEvaluation(const EvaluationRow& r) {
   static const std::string sql = [] {
     std::string columns = "experiment_id, generation, individual";

@@ -135,6 +135,10 @@ class Store {
   // whether the status changed; throws Error(kNotFound) if the experiment does not exist.
   bool Transition(std::int64_t id, std::initializer_list<ExperimentStatus> from, ExperimentStatus to,
                   const std::string& error = "");
+  // Deletes the experiment with all its rows (evaluations, generations, fronts, crosschecks)
+  // if it is in one of `from`, in one statement (the rows go by ON DELETE CASCADE). Returns
+  // whether it was deleted; throws Error(kNotFound) if the experiment does not exist.
+  bool DeleteExperiment(std::int64_t id, std::initializer_list<ExperimentStatus> from);
 
 
   // Inserts one evaluation in its own transaction. Returns false (and changes nothing) if that
