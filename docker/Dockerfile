@@ -10,7 +10,7 @@
 #   builder           every build dependency, compiles the services (Release, no tests)
 #   runtime           debian:bookworm-slim + Fast DDS runtime, the entrypoint, the DDS profiles,
 #                     the unprivileged user "evogait" (uid 10001) and /data
-#   gateway           evogait-gateway; HEALTHCHECK GET /api/v1/healthz
+#   gateway           evogait-gateway and the dashboard's bundle; HEALTHCHECK GET /api/v1/healthz
 #   evolution         evogait-evolution
 #   simulator         evogait-simulator and the robot model
 #   robot             evogait-robot (the live Nao), the robot model and Mesa's software renderer
@@ -35,7 +35,7 @@ RUN mkdir -p /usr/share/man/man1 \
       libbullet-dev libeigen3-dev libsqlite3-dev sqlite3 libcpp-httplib-dev nlohmann-json3-dev \
       libgtest-dev libbenchmark-dev liburdfdom-dev liburdfdom-tools libcli11-dev libspdlog-dev \
       prometheus-cpp-dev libmujoco-dev libqhull-dev libgl-dev libopengl-dev libglx-dev libpagmo-dev \
-      libegl-dev libegl1-mesa-dev libpng-dev \
+      libegl-dev libegl1-mesa-dev libpng-dev nodejs npm \
  && rm -rf /var/lib/apt/lists/*
 
 WORKDIR /src
@@ -70,6 +70,12 @@ RUN mkdir /out \
       echo "$n needs: $(tr '\n' ' ' <"/out/$n.packages")"; \
     done
 
+# The dashboard: its locked npm packages first (a layer kept while only its sources change).
+COPY web/package.json web/package-lock.json web/
+RUN cd web && npm ci --no-audit --no-fund --loglevel=error
+COPY web/ web/
+RUN cd web && EVOGAIT_WEB_OUT=/out/web node build.mjs
+
 # ---------------------------------------------------------------------------------------------
 FROM ${DEBIAN_IMAGE} AS runtime
 ARG DEBIAN_FRONTEND=noninteractive
@@ -100,12 +106,15 @@ RUN apt-get update \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=builder /out/evogait-gateway /usr/local/bin/
 RUN if ldd /usr/local/bin/evogait-gateway | grep 'not found'; then exit 1; fi
+# The dashboard, served at /.
+COPY --from=builder /out/web/ /usr/share/evogait/web/
 # The model's joint limits, for exports of a gait for a real Nao (no physics runs here).
 COPY models/ /usr/share/evogait/models/
 ENV FASTRTPS_DEFAULT_PROFILES_FILE=/etc/evogait/dds/lan.xml \
     EVOGAIT_DDS_DOMAIN=0 \
     EVOGAIT_MODEL=/usr/share/evogait/models/nao/nao_h25_v5.urdf \
     EVOGAIT_DB=/data/results.sqlite \
+    EVOGAIT_WEB=/usr/share/evogait/web \
     EVOGAIT_BIND=0.0.0.0 \
     EVOGAIT_PORT=8080
 USER evogait

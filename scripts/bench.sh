@@ -8,20 +8,22 @@
 #   scripts/bench.sh --all           everything above
 #   scripts/bench.sh --physics       only the before/after table of the physics in
 #                                    docs/simulator.md (~15 min on 2 cores)
+#   scripts/bench.sh --dashboard     only the dashboard's table in docs/dashboard.md (~3 min)
 # Figures are ratios against a reference measured in the same run wherever a speed is given:
 # machines here differ by 2.5x or more.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 EVOGAIT_PACKAGES+=(python3)
 
-learning=0 robustness=0 physics=0
+learning=0 robustness=0 physics=0 dashboard=0
 for a in "$@"; do
   case "$a" in
     --learning) learning=1 ;;
     --robustness) robustness=1 ;;
     --all) learning=1 robustness=1 ;;
     --physics) physics=1 ;;
-    *) echo "usage: scripts/bench.sh [--learning] [--robustness] [--all] | --physics" >&2; exit 2 ;;
+    --dashboard) dashboard=1 ;;
+    *) echo "usage: scripts/bench.sh [--learning] [--robustness] [--all] | --physics | --dashboard" >&2; exit 2 ;;
   esac
 done
 
@@ -36,6 +38,45 @@ export EVOGAIT_DDS_DOMAIN="${EVOGAIT_DDS_DOMAIN:-$((RANDOM % 100 + 100))}"
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(date -u +%Y-%m-%d), commit $(git -C "$EVOGAIT_ROOT" rev-parse --short HEAD)$(git -C "$EVOGAIT_ROOT" diff --quiet || echo '+changes')"
 log "machine: $machine"
 echo "$machine" > "$out/machine.txt"
+
+if [ "$dashboard" = 1 ]; then
+  EVOGAIT_PACKAGES+=(chromium sqlite3)
+  ensure_packages
+  # Two real experiments (random search, 1 s trials): 100 evaluations, and 100 whose rows are
+  # then repeated with SQL to 100,000 (and their generation rows to 1,000), as a long run leaves.
+  db="$out/dashboard.sqlite"
+  for n in small big; do
+    printf '{"name": "%s", "algorithm": "random", "population_size": 100, "generations": 1, "seed": 5, "trial": {"duration_s": 1}}\n' "$n" > "$out/$n.json"
+    "$bin/evogait-evolve" --config "$out/$n.json" --db "$db" --quiet >/dev/null
+  done
+  cols=$(sqlite3 "$db" "SELECT group_concat(name) FROM pragma_table_info('evaluations') WHERE name NOT IN ('id', 'experiment_id', 'generation')")
+  gcols=$(sqlite3 "$db" "SELECT group_concat(name) FROM pragma_table_info('generations') WHERE name NOT IN ('experiment_id', 'generation')")
+  sqlite3 "$db" "WITH RECURSIVE n(k) AS (SELECT 1 UNION ALL SELECT k + 1 FROM n WHERE k < 999)
+    INSERT INTO evaluations (experiment_id, generation, $cols) SELECT experiment_id, generation + k, $cols FROM evaluations, n WHERE experiment_id = 2;
+    WITH RECURSIVE n(k) AS (SELECT 1 UNION ALL SELECT k + 1 FROM n WHERE k < 999)
+    INSERT INTO generations (experiment_id, generation, $gcols) SELECT experiment_id, generation + k, $gcols FROM generations, n WHERE experiment_id = 2;
+    UPDATE experiments SET evaluations_total = 100000 WHERE id = 2;"
+  log "experiment 2 holds $(sqlite3 "$db" 'SELECT COUNT(*) FROM evaluations WHERE experiment_id = 2') evaluations"
+  port=$((19000 + RANDOM % 2000))
+  "$bin/evogait-simulator" --threads 1 --id bench-web 2>"$out/simulator.log" & sim_pid=$!
+  "$bin/evogait-gateway" --db "$db" --port "$port" 2>"$out/gateway.log" & gw_pid=$!
+  trap 'kill $sim_pid $gw_pid 2>/dev/null || true' EXIT
+  for _ in $(seq 100); do curl -sf "http://127.0.0.1:$port/api/v1/healthz" >/dev/null && break; sleep 0.1; done
+  for _ in $(seq 150); do [ "$(curl -sf "http://127.0.0.1:$port/api/v1/workers" | jq '.workers | length')" -ge 1 ] && break; sleep 0.1; done
+  best=$(curl -sf "http://127.0.0.1:$port/api/v1/experiments/1/best" | jq .id)
+  (cd "$EVOGAIT_ROOT/web" && node bench/dashboard.bench.mjs --base "http://127.0.0.1:$port" --big 2 --small 1 --evaluation "$best") > "$out/dashboard.md"
+  cat "$out/dashboard.md"
+  python3 - "$EVOGAIT_ROOT/docs/dashboard.md" "$out/dashboard.md" "$machine" <<'PY'
+import re, sys
+doc, table, machine = sys.argv[1], open(sys.argv[2]).read().strip(), sys.argv[3]
+text = open(doc).read()
+block = f"<!-- BEGIN bench:dashboard -->\nMeasured on {machine} (`scripts/bench.sh --dashboard`).\n\n{table}\n<!-- END bench:dashboard -->"
+text = re.sub(r"<!-- BEGIN bench:dashboard -->.*?<!-- END bench:dashboard -->", lambda m: block, text, flags=re.S)
+open(doc, "w").write(text)
+PY
+  log "dashboard table rewritten in docs/dashboard.md (raw output in $out)"
+  exit 0
+fi
 
 if [ "$physics" = 1 ]; then
   # Each committed gait under 50 unseen conditions, with the physics changes switched on one by

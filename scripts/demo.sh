@@ -52,6 +52,7 @@ done
 
 best=$(curl -sf "$api/experiments/$id/best")
 jq . <<<"$best" > "$out/best.json"
+jq .genome <<<"$best" > "$out/best-genome.json"
 curl -sf "$api/experiments/$id/evaluations?format=csv&limit=10000" > "$out/evaluations.csv"
 best_id=$(jq -r .id <<<"$best")
 "$bin/evogait-sim" evaluate --db "$db" --evaluation "$best_id" --record "$out/best-trajectory.json" >/dev/null
@@ -63,7 +64,7 @@ cat <<MSG
 best gait:   $(jq -c '{fitness, speed_mps: .indicators.speed_mps, fell: .indicators.fell, lateral_deviation_m: .indicators.lateral_deviation_m}' <<<"$best")
 database:    $db   (sqlite3 -header -column "$db" 'SELECT * FROM generations')
 all genomes: $out/evaluations.csv
-best genome: $out/best.json
+best gait:   $out/best.json (its genome alone: $out/best-genome.json)
 replay:      $bin/evogait-sim evaluate --db "$db" --evaluation $best_id
 trajectory:  $out/best-trajectory.json (torso pose and joint angles at 50 Hz)
 API docs:    docs/api.md; logs: $out/*.log
@@ -71,5 +72,16 @@ API docs:    docs/api.md; logs: $out/*.log
 The live robot (docs/robot.md): a simulated Nao on DDS, in ROS 2's topics and types
   export FASTRTPS_DEFAULT_PROFILES_FILE=$EVOGAIT_ROOT/config/dds/loopback.xml
   $bin/evogait-robot &                                   # real time; --lockstep, --speed K
-  $bin/evogait-nao-client --genome $out/best.json --seconds 5 --png $out/top.png
+  $bin/evogait-nao-client --genome $out/best-genome.json --seconds 5 --png $out/top.png
+
+dashboard:   http://127.0.0.1:$port/#/experiments/$id   (experiments, plots, 3D replay of any gait)
 MSG
+
+# The dashboard needs the services: on a terminal they stay up until Ctrl-C (EVOGAIT_DEMO_WAIT=0:
+# stop now); otherwise say how to serve the results again.
+if [ -t 0 ] && [ "${EVOGAIT_DEMO_WAIT:-1}" != 0 ]; then
+  log "the services keep running for the dashboard: open the address above; Ctrl-C stops them"
+  while :; do sleep 3600; done
+else
+  echo "to browse these results later: $bin/evogait-gateway --db $db --port $port  (and, for replays, $bin/evogait-simulator)"
+fi

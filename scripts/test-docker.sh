@@ -410,6 +410,12 @@ users=$(for c in $(compose ps -q); do docker exec "$c" id -un; done | sort | uni
 log "gateway container: $health; users in the containers: $users"
 [[ $users != *root* ]] || fail "a container runs as root"
 
+# The gateway image carries the dashboard and serves it at /.
+page=$(curl -sf "http://127.0.0.1:$port/" || true)
+[[ $page == *"<title>evogait</title>"* ]] || fail "GET / on the gateway container did not answer the dashboard"
+curl -sf -o /dev/null "http://127.0.0.1:$port/app.js" || fail "the gateway container does not serve the dashboard's app.js"
+log "gateway container: serves the dashboard at http://127.0.0.1:$port/"
+
 # The live robot's cameras render in its container, in software (Mesa's llvmpipe through EGL).
 snap=$(docker run --rm --network none "evogait/robot:$tag" bash -c \
   'evogait-robot --snapshot /tmp/top.png 2>&1 && head -c 8 /tmp/top.png | od -An -tx1' 2>&1) ||
@@ -417,5 +423,5 @@ snap=$(docker run --rm --network none "evogait/robot:$tag" bash -c \
 [[ $snap == *"89 50 4e 47 0d 0a 1a 0a"* ]] || fail "the robot image's snapshot is not a PNG: $snap"
 log "robot image: a camera frame rendered in the container ($(grep -o 'llvmpipe[^)]*)' <<<"$snap" | head -n 1 || echo "device unknown"))"
 
-log "PASS: images built, stack up on $network networking (DDS: ${dds%%[ ,]*}), experiment $id completed with 12 stored evaluations, its best cross-checked in MuJoCo, the robot's cameras render in its image"
+log "PASS: images built, stack up on $network networking (DDS: ${dds%%[ ,]*}), experiment $id completed with 12 stored evaluations, its best cross-checked in MuJoCo, the dashboard served, the robot's cameras render in its image"
 exit 0

@@ -356,19 +356,16 @@ struct Gateway::Impl {
     if (max_points < 10 || max_points > 1000000) throw HttpError(400, "max_points: must be in [10, 1000000]");
     auto s = pool.Acquire();
     RequireExperiment(*s, id);
-    store::EvaluationQuery all;
-    all.order_by = "id";
-    all.limit = 100000000;
-    const auto rows = s->Evaluations(id, all);
-    const auto total = static_cast<long long>(rows.size());
+    const auto total = s->CountEvaluations(id, store::EvaluationQuery{});
     const long long step = std::max(1LL, (total + max_points - 1) / max_points);
+    auto rows = s->EvaluationsEvery(id, step);
     const auto best = s->Best(id);
+    if (best && std::none_of(rows.begin(), rows.end(), [&](const auto& r) { return r.id == best->id; }))
+      rows.push_back(*best);
     json columns = json::object();
     for (const auto& f : fields) columns[f] = json::array();
     json ids = json::array();
-    for (long long i = 0; i < total; ++i) {
-      const auto& r = rows[static_cast<std::size_t>(i)];
-      if (i % step != 0 && !(best && best->id == r.id)) continue;
+    for (const auto& r : rows) {
       const json e = experiment::EvaluationToJson(r);
       ids.push_back(r.id);
       for (const auto& f : fields) {

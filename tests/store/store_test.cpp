@@ -209,6 +209,25 @@ TEST(Store, DeleteExperimentTakesAllItsRows) {
   EXPECT_THROW(store->DeleteExperiment(a, {ExperimentStatus::kFailed}), Error);
 }
 
+// Every step-th evaluation in storing order, for plots of large experiments.
+TEST(Store, EvaluationsEveryStep) {
+  TempDir dir;
+  auto store = Store::Open(dir.File("a.sqlite"));
+  const auto a = store->CreateExperiment("a", "ga", "{}", 1, 10);
+  const auto b = store->CreateExperiment("b", "ga", "{}", 1, 10);
+  for (int i = 0; i < 10; ++i) {
+    store->InsertEvaluation(Eval(a, i / 5, i % 5, 0.1 * i));
+    store->InsertEvaluation(Eval(b, i / 5, i % 5, 0.2));
+  }
+  const auto every3 = store->EvaluationsEvery(a, 3);
+  ASSERT_EQ(every3.size(), 4u);  // the 1st, 4th, 7th and 10th
+  EXPECT_NEAR(every3[1].result.fitness, 0.3, 1e-12);
+  EXPECT_NEAR(every3[3].result.fitness, 0.9, 1e-12);
+  for (const auto& r : every3) EXPECT_EQ(r.experiment_id, a);
+  EXPECT_EQ(store->EvaluationsEvery(a, 1).size(), 10u);
+  EXPECT_THROW(store->EvaluationsEvery(a, 0), Error);
+}
+
 // A foreign key protects evaluations from pointing at a missing experiment.
 TEST(Store, ForeignKeysAreEnforced) {
   TempDir dir;

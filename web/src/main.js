@@ -2,7 +2,6 @@
 // Hash routes: #/, #/experiments/ID, #/evaluations/ID[?vs=ID2], #/workers.
 import { api, ApiError } from './api.js';
 import { linePlot, scatterPlot, parallelPlot } from './plot.js';
-import { Replay } from './replay.js';
 
 const app = document.getElementById('app');
 let timers = [];
@@ -257,7 +256,7 @@ async function experimentPage(id) {
   let lastDone = -1;
   async function drawScatter() {
     const fields = [...new Set([xSel.value, ySel.value, 'fitness', ...GENES.map((g) => g[0])])];
-    const s = await api.get(`/experiments/${id}/series?fields=${fields.join(',')}&max_points=5000`);
+    const s = await api.get(`/experiments/${id}/series?fields=${fields.join(',')}&max_points=2000`);
     const c = s.columns;
     let front = null;
     if (experiment && experiment.algorithm === 'nsga2') {
@@ -293,8 +292,11 @@ async function experimentPage(id) {
         h('div', {}, 'Rate'), h('div', {}, `${num(p.evaluations_per_s, 2)} evaluations/s`),
         h('div', {}, 'ETA'), h('div', {}, duration(p.eta_s)));
       if (p.evaluations_done === lastDone) return;
+      const first = lastDone < 0;
       lastDone = p.evaluations_done;
-      const gens = await api.get(`/experiments/${id}/generations`);
+      const has = p.evaluations_done > 0;
+      const [gens, b] = await Promise.all([api.get(`/experiments/${id}/generations`), has ? api.get(`/experiments/${id}/best`) : null,
+        has ? drawScatter() : null, has && !first ? grid.reload() : null]);
       const pts = (k) => gens.generations.map((g) => [g.generation, g[k]]);
       linePlot(fitnessPlot, {
         series: [
@@ -304,8 +306,7 @@ async function experimentPage(id) {
         ],
         xlabel: 'generation', ylabel: 'fitness',
       });
-      if (p.evaluations_done > 0) {
-        const b = await api.get(`/experiments/${id}/best`);
+      if (b) {
         bestCard.replaceChildren(h('div', { class: 'kv' },
           h('div', {}, 'Evaluation'), h('div', {}, h('a', { href: `#/evaluations/${b.id}`, id: 'best-link' }, `${b.id} (generation ${b.generation})`)),
           h('div', {}, 'Fitness'), h('div', {}, num(b.fitness, 4)),
@@ -314,8 +315,6 @@ async function experimentPage(id) {
           h('div', {}, 'Lateral deviation'), h('div', {}, `${num(b.indicators.lateral_deviation_m)} m`),
           h('div', {}, 'Foot slip'), h('div', {}, `${num(b.indicators.foot_slip_mps)} m/s`),
           h('div', {}, 'Steps'), h('div', {}, `${num(b.indicators.step_frequency_hz, 2)} Hz`)));
-        await drawScatter();
-        grid.reload();
       }
     } catch (x) {
       showError(summary, x);
@@ -386,6 +385,7 @@ async function evaluationPage(id, vs) {
     replayBox.replaceChildren();
     const time = h('span', { id: 'replay-time', class: 'muted' });
     const scrub = h('input', { type: 'range', min: 0, max: 1000, value: 0, id: 'scrub', style: 'flex:1' });
+    const { Replay } = await import('./replay.js');  // three.js only where a replay is shown
     const replay = new Replay(replayBox, robotModel, data, {
       onFrame: (i, f) => {
         time.textContent = `t = ${f.t_s.toFixed(2)} s`;

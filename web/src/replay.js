@@ -146,6 +146,7 @@ export class Replay {
   }
 
   draw() {
+    this.drawn = (this.drawn || 0) + 1;
     const i = this.frameIndex();
     const f = this.frames[i];
     this.robot.setPose(f, this.names);

@@ -424,6 +424,18 @@ std::vector<EvaluationRow> Store::Evaluations(std::int64_t experiment_id, const 
   return out;
 }
 
+std::vector<EvaluationRow> Store::EvaluationsEvery(std::int64_t experiment_id, std::int64_t step) const {
+  if (step < 1) ThrowInvalid("evaluations: step must be at least 1");
+  const std::string cols = EvaluationColumns();
+  Stmt s(impl_->db, "SELECT " + cols +
+                        " FROM (SELECT *, ROW_NUMBER() OVER (ORDER BY id) - 1 AS rn FROM evaluations WHERE experiment_id = ?1) "
+                        "WHERE rn % ?2 = 0 ORDER BY id");
+  s.Bind(1, experiment_id).Bind(2, step);
+  std::vector<EvaluationRow> out;
+  while (s.Step()) out.push_back(ReadEvaluation(s));
+  return out;
+}
+
 std::int64_t Store::CountEvaluations(std::int64_t experiment_id, const EvaluationQuery& q) const {
   Stmt s(impl_->db, "SELECT COUNT(*) FROM evaluations" + Where(q));
   BindFilters(s, experiment_id, q);

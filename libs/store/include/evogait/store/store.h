@@ -146,6 +146,9 @@ class Store {
   bool InsertEvaluation(const EvaluationRow& row);
   std::vector<EvaluationRow> Evaluations(std::int64_t experiment_id, const EvaluationQuery& q) const;
   std::vector<EvaluationRow> GenerationEvaluations(std::int64_t experiment_id, int generation) const;
+  // Every `step`-th evaluation of the experiment in storing order (the 1st, the step+1-th, ...),
+  // for plots of large experiments. step >= 1.
+  std::vector<EvaluationRow> EvaluationsEvery(std::int64_t experiment_id, std::int64_t step) const;
   std::int64_t CountEvaluations(std::int64_t experiment_id, const EvaluationQuery& q) const;
   // Evaluations per second among the newest `max_rows` evaluations that were stored within
   // `window_s` of the newest one: (count - 1) / time spanned; 0 with fewer than two.
