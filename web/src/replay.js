@@ -66,7 +66,8 @@ export class Replay {
     const canvas = document.createElement('canvas');
     container.appendChild(canvas);
     this.canvas = canvas;
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    // No multisampling: it costs a software renderer (no GPU) a third of its frame rate.
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xcfd8e3);
