@@ -70,11 +70,12 @@ RUN mkdir /out \
       echo "$n needs: $(tr '\n' ' ' <"/out/$n.packages")"; \
     done
 
-# The dashboard: its locked npm packages first (a layer kept while only its sources change).
-COPY web/package.json web/package-lock.json web/
-RUN cd web && npm ci --no-audit --no-fund --loglevel=error
+# The dashboard: the bundle in web/dist when the context has one (scripts/test-docker.sh puts the
+# host's build there), else built here from the locked npm packages (this needs the npm
+# registry from inside the build).
 COPY web/ web/
-RUN cd web && EVOGAIT_WEB_OUT=/out/web node build.mjs
+RUN if [ -f web/dist/index.html ]; then cp -r web/dist /out/web; \
+    else cd web && npm ci --no-audit --no-fund --loglevel=error && EVOGAIT_WEB_OUT=/out/web node build.mjs; fi
 
 # ---------------------------------------------------------------------------------------------
 FROM ${DEBIAN_IMAGE} AS runtime

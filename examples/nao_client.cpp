@@ -17,6 +17,7 @@
 
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
+#include "evogait/dds/convert.h"
 #include "evogait/dds/participant.h"
 #include "evogait/gait/genome.h"
 #include "evogait/render/renderer.h"
@@ -32,7 +33,9 @@ namespace em = evogait_msgs::msg::dds_;
 using evogait::dds::QosClass;
 using evogait::dds::Ros2Topic;
 
-double Seconds(const builtin_interfaces::msg::dds_::Time_& t) { return t.sec() + t.nanosec() * 1e-9; }
+double Seconds(const builtin_interfaces::msg::dds_::Time_& t) {
+  return t.sec() + t.nanosec() * 1e-9;
+}
 
 template <class F>
 bool WaitUntil(F done, double timeout_s) {
@@ -51,9 +54,14 @@ int main(int argc, char** argv) {
   std::string genome_path, png_path = "top.png";
   double seconds = 5.0, head_yaw = 0.4;
   int domain = std::getenv("ROS_DOMAIN_ID") ? std::atoi(std::getenv("ROS_DOMAIN_ID")) : 0;
-  cli.add_option("--genome", genome_path, "genome JSON file (the ten genes)")->required()->check(CLI::ExistingFile);
-  cli.add_option("--seconds", seconds, "simulated seconds to walk")->check(CLI::Range(0.1, 3600.0))->capture_default_str();
-  cli.add_option("--png", png_path, "where to save the top camera's last frame")->capture_default_str();
+  cli.add_option("--genome", genome_path, "genome JSON file (the ten genes)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cli.add_option("--seconds", seconds, "simulated seconds to walk")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  cli.add_option("--png", png_path, "where to save the top camera's last frame")
+      ->capture_default_str();
   cli.add_option("--head-yaw", head_yaw, "head yaw to turn to (rad)")->capture_default_str();
   cli.add_option("--domain", domain, "DDS domain (default: ROS_DOMAIN_ID, else 0)");
   CLI11_PARSE(cli, argc, argv);
@@ -64,16 +72,20 @@ int main(int argc, char** argv) {
     gait::Validate(g);
 
     evogait::dds::Participant p("evogait-nao-client", domain);
-    evogait::dds::Writer<em::GaitCommand_, em::GaitCommand_PubSubType> gait(p, Ros2Topic("/nao/gait/command"), QosClass::kRos2);
-    evogait::dds::Writer<em::HeadCommand_, em::HeadCommand_PubSubType> head(p, Ros2Topic("/nao/head/command"), QosClass::kRos2);
+    evogait::dds::Writer<em::GaitCommand_, em::GaitCommand_PubSubType> gait(
+        p, Ros2Topic("/nao/gait/command"), QosClass::kRos2);
+    evogait::dds::Writer<em::HeadCommand_, em::HeadCommand_PubSubType> head(
+        p, Ros2Topic("/nao/head/command"), QosClass::kRos2);
     std::atomic<double> clock{-1.0};
     std::mutex mutex;
     gm::Pose_ pose;
     bool have_pose = false;
     sn::Image_ image;
     bool have_image = false;
-    evogait::dds::Reader<rosgraph_msgs::msg::dds_::Clock_, rosgraph_msgs::msg::dds_::Clock_PubSubType> clock_reader(
-        p, Ros2Topic("/clock"), QosClass::kRos2, [&](const auto& c, const auto&) { clock = Seconds(c.clock()); });
+    evogait::dds::Reader<rosgraph_msgs::msg::dds_::Clock_,
+                         rosgraph_msgs::msg::dds_::Clock_PubSubType>
+        clock_reader(p, Ros2Topic("/clock"), QosClass::kRos2,
+                     [&](const auto& c, const auto&) { clock = Seconds(c.clock()); });
     evogait::dds::Reader<gm::PoseStamped_, gm::PoseStamped_PubSubType> pose_reader(
         p, Ros2Topic("/nao/pose"), QosClass::kRos2, [&](const gm::PoseStamped_& m, const auto&) {
           std::lock_guard<std::mutex> lock(mutex);
@@ -81,7 +93,8 @@ int main(int argc, char** argv) {
           have_pose = true;
         });
     evogait::dds::Reader<sn::Image_, sn::Image_PubSubType> image_reader(
-        p, Ros2Topic("/nao/camera/top/image_raw"), QosClass::kRos2, [&](const sn::Image_& m, const auto&) {
+        p, Ros2Topic("/nao/camera/top/image_raw"), QosClass::kRos2,
+        [&](const sn::Image_& m, const auto&) {
           std::lock_guard<std::mutex> lock(mutex);
           image = m;
           have_image = true;
@@ -91,21 +104,14 @@ int main(int argc, char** argv) {
       return gait.MatchedReaders() > 0 && head.MatchedReaders() > 0 && clock >= 0 && have_pose;
     };
     if (!WaitUntil(connected, 15.0)) {
-      std::fprintf(stderr, "evogait-nao-client: no evogait-robot on DDS domain %d (is it running?)\n", domain);
+      std::fprintf(stderr,
+                   "evogait-nao-client: no evogait-robot on DDS domain %d (is it running?)\n",
+                   domain);
       return 3;
     }
     em::GaitCommand_ walk;
     walk.walk(true);
-    walk.frequency_hz(g.frequency_hz);
-    walk.hip_pitch_amplitude_deg(g.hip_pitch_amplitude_deg);
-    walk.hip_pitch_offset_deg(g.hip_pitch_offset_deg);
-    walk.knee_pitch_amplitude_deg(g.knee_pitch_amplitude_deg);
-    walk.knee_pitch_phase_rad(g.knee_pitch_phase_rad);
-    walk.knee_pitch_offset_deg(g.knee_pitch_offset_deg);
-    walk.ankle_pitch_amplitude_deg(g.ankle_pitch_amplitude_deg);
-    walk.ankle_pitch_phase_rad(g.ankle_pitch_phase_rad);
-    walk.ankle_pitch_offset_deg(g.ankle_pitch_offset_deg);
-    walk.swing_amplitude(g.swing_amplitude);
+    evogait::dds::GenesToFields(g, walk);
     gait.Write(walk);
     gait.WaitForAcknowledgments(5.0);
     em::HeadCommand_ turn;
@@ -119,9 +125,11 @@ int main(int argc, char** argv) {
       if (clock >= next) {
         std::lock_guard<std::mutex> lock(mutex);
         const auto& q = pose.orientation();
-        const double yaw = std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
-        std::printf("t %7.2f s   torso x %+.3f m  y %+.3f m  z %.3f m  yaw %+.3f rad\n", clock.load(),
-                    pose.position().x(), pose.position().y(), pose.position().z(), yaw);
+        const double yaw = std::atan2(2 * (q.w() * q.z() + q.x() * q.y()),
+                                      1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+        std::printf("t %7.2f s   torso x %+.3f m  y %+.3f m  z %.3f m  yaw %+.3f rad\n",
+                    clock.load(), pose.position().x(), pose.position().y(), pose.position().z(),
+                    yaw);
         std::fflush(stdout);
         next += 0.5;
       }
@@ -130,19 +138,25 @@ int main(int argc, char** argv) {
     walk.walk(false);
     gait.Write(walk);
     gait.WaitForAcknowledgments(5.0);
-    if (!WaitUntil([&] {
-          std::lock_guard<std::mutex> lock(mutex);
-          return have_image;
-        }, 5.0)) {
-      std::fprintf(stderr, "evogait-nao-client: no camera image (was the robot started with --no-cameras?)\n");
+    if (!WaitUntil(
+            [&] {
+              std::lock_guard<std::mutex> lock(mutex);
+              return have_image;
+            },
+            5.0)) {
+      std::fprintf(
+          stderr,
+          "evogait-nao-client: no camera image (was the robot started with --no-cameras?)\n");
       return 4;
     }
     std::lock_guard<std::mutex> lock(mutex);
-    const auto png = render::EncodePng(image.data(), static_cast<int>(image.width()), static_cast<int>(image.height()));
+    const auto png = render::EncodePng(image.data(), static_cast<int>(image.width()),
+                                       static_cast<int>(image.height()));
     std::ofstream out(png_path, std::ios::binary);
     out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
     if (!out) throw Error(ErrorCode::kInvalidArgument, "cannot write " + png_path);
-    std::printf("saved the top camera's frame of t = %.2f s to %s\n", Seconds(image.header().stamp()), png_path.c_str());
+    std::printf("saved the top camera's frame of t = %.2f s to %s\n",
+                Seconds(image.header().stamp()), png_path.c_str());
     return 0;
   } catch (const Error& e) {
     std::fprintf(stderr, "evogait-nao-client: %s\n", e.what());

@@ -256,6 +256,18 @@ if git -C "$root" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
 else
   tar -C "$root" --exclude=./.git --exclude='./build*' --exclude=./demo-output -cf - . | tar -C "$ctx" -xf -
 fi
+# The dashboard's bundle, made on this machine (scripts/test.sh builds it): the image builder
+# would otherwise fetch the npm packages itself, which a machine behind a TLS-inspecting proxy
+# cannot do from inside a container.
+web_out="${EVOGAIT_BUILD:-$root/build}/web"
+if [ ! -f "$web_out/index.html" ] && command -v node >/dev/null && [ -d "$root/web/node_modules" ]; then
+  (cd "$root/web" && EVOGAIT_WEB_OUT="$web_out" node build.mjs >/dev/null)
+fi
+if [ -f "$web_out/index.html" ]; then
+  mkdir -p "$ctx/web/dist"
+  cp -r "$web_out/." "$ctx/web/dist/"
+  log "dashboard bundle from $web_out"
+fi
 log "build context: $(du -sh "$ctx" | cut -f1)"
 
 for t in "${targets[@]}"; do

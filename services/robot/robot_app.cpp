@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "evogait/common/error.h"
+#include "evogait/dds/convert.h"
 #include "evogait/dds/participant.h"
 #include "evogait/render/renderer.h"
 #include "evogait/render/scene.h"
@@ -77,12 +78,15 @@ using Reader = dds::Reader<T, P>;
 
 void Validate(const RobotConfig& c) {
   live::Validate(c.live);
-  if (!(c.speed > 0.0 && c.speed <= 1000.0)) ThrowInvalid("speed: must be in (0, 1000] times real time");
+  if (!(c.speed > 0.0 && c.speed <= 1000.0))
+    ThrowInvalid("speed: must be in (0, 1000] times real time");
   if (c.domain_id < 0 || c.domain_id > 232) ThrowInvalid("domain: must be 0..232");
-  if (!(c.camera_rate_hz > 0.0 && c.camera_rate_hz <= 100.0)) ThrowInvalid("camera rate: must be in (0, 100] Hz");
+  if (!(c.camera_rate_hz > 0.0 && c.camera_rate_hz <= 100.0))
+    ThrowInvalid("camera rate: must be in (0, 100] Hz");
   if (c.image_width < 16 || c.image_width > 4096 || c.image_height < 16 || c.image_height > 4096)
     ThrowInvalid("image size: each side must be 16..4096 pixels");
-  if (!std::isfinite(c.ball_xy_m[0]) || !std::isfinite(c.ball_xy_m[1])) ThrowInvalid("ball: must be finite");
+  if (!std::isfinite(c.ball_xy_m[0]) || !std::isfinite(c.ball_xy_m[1]))
+    ThrowInvalid("ball: must be finite");
 }
 
 struct RobotApp::Dds {
@@ -139,7 +143,8 @@ struct RobotApp::Cameras {
     if (head_body < 0) ThrowInvalid("robot model: no Head link for the cameras");
     // The camera frames are fixed to the head: their pose in the head body's frame.
     top_in_head = robot::LinkInBody(m.robot(), m.tree(), m.held_angles_rad(), "CameraTop_frame");
-    bottom_in_head = robot::LinkInBody(m.robot(), m.tree(), m.held_angles_rad(), "CameraBottom_frame");
+    bottom_in_head =
+        robot::LinkInBody(m.robot(), m.tree(), m.held_angles_rad(), "CameraBottom_frame");
     thread = std::thread([this] { Loop(); });
   }
   ~Cameras() {
@@ -158,7 +163,8 @@ struct RobotApp::Cameras {
     }
     cv.notify_one();
   }
-  render::Camera CameraAt(const Eigen::Isometry3d& head_pose, const Eigen::Isometry3d& in_head) const {
+  render::Camera CameraAt(const Eigen::Isometry3d& head_pose,
+                          const Eigen::Isometry3d& in_head) const {
     render::Camera c;
     c.optical_in_world = render::OpticalFrame(head_pose * in_head);
     c.width = app.config_.image_width;
@@ -188,16 +194,16 @@ struct RobotApp::Cameras {
       render::AddBall(app.config_.ball_xy_m[0], app.config_.ball_xy_m[1], scene);
       render::AddRobot(app.model_->tree(), f.body_poses, scene);
       const Eigen::Isometry3d head = f.body_poses[static_cast<std::size_t>(head_body)];
-      Publish(*renderer, scene, CameraAt(head, top_in_head), "CameraTop_optical_frame", f.t_s, app.dds_->top_image,
-              app.dds_->top_info);
+      Publish(*renderer, scene, CameraAt(head, top_in_head), "CameraTop_optical_frame", f.t_s,
+              app.dds_->top_image, app.dds_->top_info);
       Publish(*renderer, scene, CameraAt(head, bottom_in_head), "CameraBottom_optical_frame", f.t_s,
               app.dds_->bottom_image, app.dds_->bottom_info);
       ++rendered;
     }
   }
   template <class IW, class CW>
-  void Publish(render::Renderer& r, const render::Scene& scene, const render::Camera& c, const std::string& frame,
-               double t_s, IW& image_writer, CW& info_writer) {
+  void Publish(render::Renderer& r, const render::Scene& scene, const render::Camera& c,
+               const std::string& frame, double t_s, IW& image_writer, CW& info_writer) {
     sn::Image_ img;
     img.header(Header(t_s, frame));
     img.height(static_cast<uint32_t>(c.height));
@@ -230,45 +236,46 @@ RobotApp::RobotApp(RobotConfig config, std::shared_ptr<const sim::SimModel> mode
   dds_ = std::make_unique<Dds>(config_.domain_id);
   auto& p = dds_->participant;
   dds_->joint_commands = std::make_unique<Reader<em::SetAngles_, em::SetAngles_PubSubType>>(
-      p, dds::Ros2Topic(topics::kJointCommands), QosClass::kRos2, [this](const em::SetAngles_& m, const auto&) {
+      p, dds::Ros2Topic(topics::kJointCommands), QosClass::kRos2,
+      [this](const em::SetAngles_& m, const auto&) {
         const auto names = m.names();
         const auto angles = m.angles();
         const double fraction = m.fraction_max_speed();
-        Enqueue(topics::kJointCommands, [=](live::LiveRobot& r) { r.SetAngles(names, angles, fraction); });
+        Enqueue(topics::kJointCommands,
+                [=](live::LiveRobot& r) { r.SetAngles(names, angles, fraction); });
       });
   dds_->head = std::make_unique<Reader<em::HeadCommand_, em::HeadCommand_PubSubType>>(
-      p, dds::Ros2Topic(topics::kHeadCommand), QosClass::kRos2, [this](const em::HeadCommand_& m, const auto&) {
+      p, dds::Ros2Topic(topics::kHeadCommand), QosClass::kRos2,
+      [this](const em::HeadCommand_& m, const auto&) {
         const unsigned mode = m.mode();
         const double yaw = m.yaw(), pitch = m.pitch();
         Enqueue(topics::kHeadCommand, [=](live::LiveRobot& r) {
-          if (mode > 1) ThrowInvalid("head command: mode " + std::to_string(mode) + " is not 0 (position) or 1 (velocity)");
-          r.CommandHead(mode == 0 ? live::HeadMode::kPosition : live::HeadMode::kVelocity, yaw, pitch);
+          if (mode > 1)
+            ThrowInvalid("head command: mode " + std::to_string(mode) +
+                         " is not 0 (position) or 1 (velocity)");
+          r.CommandHead(mode == 0 ? live::HeadMode::kPosition : live::HeadMode::kVelocity, yaw,
+                        pitch);
         });
       });
   dds_->gait = std::make_unique<Reader<em::GaitCommand_, em::GaitCommand_PubSubType>>(
-      p, dds::Ros2Topic(topics::kGaitCommand), QosClass::kRos2, [this](const em::GaitCommand_& m, const auto&) {
-        gait::Genome g;
-        g.frequency_hz = m.frequency_hz();
-        g.hip_pitch_amplitude_deg = m.hip_pitch_amplitude_deg();
-        g.hip_pitch_offset_deg = m.hip_pitch_offset_deg();
-        g.knee_pitch_amplitude_deg = m.knee_pitch_amplitude_deg();
-        g.knee_pitch_phase_rad = m.knee_pitch_phase_rad();
-        g.knee_pitch_offset_deg = m.knee_pitch_offset_deg();
-        g.ankle_pitch_amplitude_deg = m.ankle_pitch_amplitude_deg();
-        g.ankle_pitch_phase_rad = m.ankle_pitch_phase_rad();
-        g.ankle_pitch_offset_deg = m.ankle_pitch_offset_deg();
-        g.swing_amplitude = m.swing_amplitude();
+      p, dds::Ros2Topic(topics::kGaitCommand), QosClass::kRos2,
+      [this](const em::GaitCommand_& m, const auto&) {
+        const gait::Genome g = dds::GenesFromFields(m);
         const bool walk = m.walk();
         Enqueue(topics::kGaitCommand, [=](live::LiveRobot& r) {
-          if (walk) r.StartGait(g);
-          else r.StopGait();
+          if (walk)
+            r.StartGait(g);
+          else
+            r.StopGait();
         });
       });
   dds_->reset = std::make_unique<Reader<sm::Empty_, sm::Empty_PubSubType>>(
-      p, dds::Ros2Topic(topics::kReset), QosClass::kRos2,
-      [this](const sm::Empty_&, const auto&) { Enqueue(topics::kReset, [](live::LiveRobot& r) { r.Reset(); }); });
+      p, dds::Ros2Topic(topics::kReset), QosClass::kRos2, [this](const sm::Empty_&, const auto&) {
+        Enqueue(topics::kReset, [](live::LiveRobot& r) { r.Reset(); });
+      });
   dds_->step = std::make_unique<Reader<sm::UInt32_, sm::UInt32_PubSubType>>(
-      p, dds::Ros2Topic(topics::kLockstepStep), QosClass::kRos2, [this](const sm::UInt32_& m, const auto&) {
+      p, dds::Ros2Topic(topics::kLockstepStep), QosClass::kRos2,
+      [this](const sm::UInt32_& m, const auto&) {
         if (!config_.lockstep) {
           Refuse(topics::kLockstepStep, "the robot is not in lockstep (start it with --lockstep)");
           return;
@@ -284,7 +291,8 @@ RobotApp::RobotApp(RobotConfig config, std::shared_ptr<const sim::SimModel> mode
   for (const auto& b : model_->tree().bodies)
     for (std::size_t k = 1; k < b.merged_links.size(); ++k)
       fixed_links_.push_back({b.name, b.merged_links[k],
-                              robot::LinkInBody(model_->robot(), model_->tree(), model_->held_angles_rad(), b.merged_links[k])});
+                              robot::LinkInBody(model_->robot(), model_->tree(),
+                                                model_->held_angles_rad(), b.merged_links[k])});
   const Eigen::Isometry3d optical = render::OpticalFrame(Eigen::Isometry3d::Identity());
   fixed_links_.push_back({"CameraTop_frame", "CameraTop_optical_frame", optical});
   fixed_links_.push_back({"CameraBottom_frame", "CameraBottom_optical_frame", optical});
@@ -371,21 +379,25 @@ void RobotApp::Publish(bool new_tick) {
   tf.transforms().push_back(Transform(t, kWorldFrame, bodies[0].name, poses[0]));
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     const auto parent = static_cast<std::size_t>(bodies[b].parent);
-    tf.transforms().push_back(Transform(t, bodies[parent].name, bodies[b].name, poses[parent].inverse() * poses[b]));
+    tf.transforms().push_back(
+        Transform(t, bodies[parent].name, bodies[b].name, poses[parent].inverse() * poses[b]));
   }
-  for (const auto& [body, link, in_body] : fixed_links_) tf.transforms().push_back(Transform(t, body, link, in_body));
+  for (const auto& [body, link, in_body] : fixed_links_)
+    tf.transforms().push_back(Transform(t, body, link, in_body));
   dds_->tf.Write(tf);
 
   if (cameras_ && new_tick) {
-    const auto per_frame = std::max(1LL, std::llround(1.0 / config_.camera_rate_hz / robot_.control_period_s()));
+    const auto per_frame =
+        std::max(1LL, std::llround(1.0 / config_.camera_rate_hz / robot_.control_period_s()));
     if (robot_.ticks() % per_frame == 0) cameras_->Offer({t, poses});
   }
 }
 
 void RobotApp::Run() {
-  spdlog::info("evogait-robot on DDS domain {}: {} joints, {:g} Hz control, {}", config_.domain_id,
-               robot_.Joints().names.size(), 1.0 / robot_.control_period_s(),
-               config_.lockstep ? std::string("lockstep") : fmt::format("{:g}x real time", config_.speed));
+  spdlog::info(
+      "evogait-robot on DDS domain {}: {} joints, {:g} Hz control, {}", config_.domain_id,
+      robot_.Joints().names.size(), 1.0 / robot_.control_period_s(),
+      config_.lockstep ? std::string("lockstep") : fmt::format("{:g}x real time", config_.speed));
   Publish();
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -393,7 +405,8 @@ void RobotApp::Run() {
   while (!stop_) {
     if (config_.lockstep) {
       std::unique_lock<std::mutex> lock(mutex_);
-      cv_.wait_for(lock, std::chrono::milliseconds(100), [&] { return stop_ || steps_granted_ > 0 || !commands_.empty(); });
+      cv_.wait_for(lock, std::chrono::milliseconds(100),
+                   [&] { return stop_ || steps_granted_ > 0 || !commands_.empty(); });
       if (stop_) break;
       if (steps_granted_ == 0) {
         lock.unlock();
@@ -403,17 +416,21 @@ void RobotApp::Run() {
       }
       --steps_granted_;
     } else {
-      const double due_s = static_cast<double>(robot_.ticks() - start_tick + 1) * robot_.control_period_s() / config_.speed;
+      const double due_s = static_cast<double>(robot_.ticks() - start_tick + 1) *
+                           robot_.control_period_s() / config_.speed;
       std::unique_lock<std::mutex> lock(mutex_);
-      cv_.wait_until(lock, start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(due_s)),
-                     [&] { return stop_.load(); });
+      cv_.wait_until(
+          lock,
+          start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(due_s)),
+          [&] { return stop_.load(); });
       if (stop_) break;
     }
     ApplyCommands();
     robot_.Tick();
     Publish();
   }
-  if (cameras_) spdlog::info("cameras: {} frames rendered, {} dropped", cameras_->rendered, cameras_->dropped);
+  if (cameras_)
+    spdlog::info("cameras: {} frames rendered, {} dropped", cameras_->rendered, cameras_->dropped);
 }
 
 void RobotApp::Stop() {

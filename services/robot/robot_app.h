@@ -45,10 +45,10 @@ inline constexpr const char* kLockstepStep = "/nao/lockstep/step";
 
 struct RobotConfig {
   live::LiveOptions live;
-  double speed = 1.0;      // times real time (ignored in lockstep)
-  bool lockstep = false;   // advance only when asked on /nao/lockstep/step
-  int domain_id = 0;       // ROS_DOMAIN_ID
-  bool cameras = true;     // render and publish the two head cameras
+  double speed = 1.0;     // times real time (ignored in lockstep)
+  bool lockstep = false;  // advance only when asked on /nao/lockstep/step
+  int domain_id = 0;      // ROS_DOMAIN_ID
+  bool cameras = true;    // render and publish the two head cameras
   double camera_rate_hz = 10.0;
   int image_width = 320, image_height = 240;
   std::array<double, 2> ball_xy_m{1.0, 0.0};  // where the ball lies on the field
@@ -86,7 +86,7 @@ class RobotApp {
     Eigen::Isometry3d in_body;
   };
   std::vector<FixedLink> fixed_links_;  // published on /tf with every tick
-  long long steps_granted_ = 0;  // lockstep: control periods asked for and not yet run
+  long long steps_granted_ = 0;         // lockstep: control periods asked for and not yet run
   std::atomic<bool> stop_{false};
 };
 

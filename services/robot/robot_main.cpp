@@ -17,8 +17,9 @@
 namespace {
 
 // One frame of one camera, the robot standing at the origin, written as PNG.
-int Snapshot(const evogait::robot_service::RobotConfig& config, const std::shared_ptr<const evogait::sim::SimModel>& model,
-             const std::string& path, const std::string& camera) {
+int Snapshot(const evogait::robot_service::RobotConfig& config,
+             const std::shared_ptr<const evogait::sim::SimModel>& model, const std::string& path,
+             const std::string& camera) {
   using namespace evogait;
   try {
     live::LiveRobot robot(model, config.live);
@@ -29,9 +30,11 @@ int Snapshot(const evogait::robot_service::RobotConfig& config, const std::share
     render::AddBall(config.ball_xy_m[0], config.ball_xy_m[1], scene);
     render::AddRobot(model->tree(), poses, scene);
     const std::string link = camera == "bottom" ? "CameraBottom_frame" : "CameraTop_frame";
-    const Eigen::Isometry3d in_head = robot::LinkInBody(model->robot(), model->tree(), model->held_angles_rad(), link);
+    const Eigen::Isometry3d in_head =
+        robot::LinkInBody(model->robot(), model->tree(), model->held_angles_rad(), link);
     render::Camera c;
-    c.optical_in_world = render::OpticalFrame(poses[static_cast<std::size_t>(model->tree().BodyOfLink("Head"))] * in_head);
+    c.optical_in_world = render::OpticalFrame(
+        poses[static_cast<std::size_t>(model->tree().BodyOfLink("Head"))] * in_head);
     c.width = config.image_width;
     c.height = config.image_height;
     render::Renderer renderer;
@@ -40,7 +43,8 @@ int Snapshot(const evogait::robot_service::RobotConfig& config, const std::share
     if (!out) throw Error(ErrorCode::kInvalidArgument, "snapshot: cannot write " + path);
     out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
     if (!out) throw Error(ErrorCode::kInternal, "snapshot: writing " + path + " failed");
-    spdlog::info("wrote the {} camera's frame ({}x{}, {}) to {}", camera, c.width, c.height, renderer.device(), path);
+    spdlog::info("wrote the {} camera's frame ({}x{}, {}) to {}", camera, c.width, c.height,
+                 renderer.device(), path);
     return 0;
   } catch (const Error& e) {
     spdlog::error("{}", e.what());
@@ -66,10 +70,14 @@ int main(int argc, char** argv) {
   bool no_cameras = false;
   cli.add_flag("--no-cameras", no_cameras, "do not render or publish the head cameras");
   cli.add_option("--engine", engine, "physics engine: bullet or mujoco")->capture_default_str();
-  cli.add_option("--ball", ball, "ball position on the field, X,Y in m")->delimiter(',')->expected(2);
+  cli.add_option("--ball", ball, "ball position on the field, X,Y in m")
+      ->delimiter(',')
+      ->expected(2);
   cli.add_option("--model", model_path, "robot URDF")->capture_default_str();
   cli.add_option("--snapshot", snapshot, "write one camera frame as PNG and exit");
-  cli.add_option("--camera", camera, "camera of --snapshot")->check(CLI::IsMember({"top", "bottom"}))->capture_default_str();
+  cli.add_option("--camera", camera, "camera of --snapshot")
+      ->check(CLI::IsMember({"top", "bottom"}))
+      ->capture_default_str();
   service::AddLogLevelOption(cli, log_level);
   if (auto code = service::ParseCommandLine(cli, argc, argv)) return *code;
   service::SetupLogging("evogait-robot", log_level);

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "evogait/common/error.h"
@@ -16,7 +16,8 @@ namespace evogait::live {
 namespace {
 
 std::shared_ptr<const sim::SimModel> WholeNao() {
-  static const auto m = sim::SimModel::LoadFile(sim::SimModel::DefaultUrdfPath(), sim::Scope::kWholeBody);
+  static const auto m =
+      sim::SimModel::LoadFile(sim::SimModel::DefaultUrdfPath(), sim::Scope::kWholeBody);
   return m;
 }
 
@@ -79,7 +80,9 @@ TEST(LiveRobot, ReportsEveryJointAndStands) {
 TEST(LiveRobot, HeadReachesItsTargetAtTheJointsSpeed) {
   LiveRobot r(WholeNao(), {});
   r.CommandHead(HeadMode::kPosition, 0.5, 0.0);
-  const double vmax = WholeNao()->limits()[static_cast<std::size_t>(WholeNao()->BodyOfJoint("HeadYaw"))].velocity_rad_per_s;
+  const double vmax = WholeNao()
+                          ->limits()[static_cast<std::size_t>(WholeNao()->BodyOfJoint("HeadYaw"))]
+                          .velocity_rad_per_s;
   const double fastest_s = 0.5 / vmax;
   RunFor(r, fastest_s / 2.0);
   EXPECT_LT(Angle(r, "HeadYaw"), 0.5 * 0.5 + 0.02);
@@ -95,7 +98,8 @@ TEST(LiveRobot, HeadVelocityModeHoldsItsSpeedAndStopsAtTheLimit) {
   RunFor(r, 1.0);
   EXPECT_NEAR(Angle(r, "HeadYaw"), 0.4, 0.03);
   RunFor(r, 6.0);
-  const double upper = WholeNao()->limits()[static_cast<std::size_t>(WholeNao()->BodyOfJoint("HeadYaw"))].upper_rad;
+  const double upper =
+      WholeNao()->limits()[static_cast<std::size_t>(WholeNao()->BodyOfJoint("HeadYaw"))].upper_rad;
   EXPECT_NEAR(Angle(r, "HeadYaw"), upper, 0.02);
   r.CommandHead(HeadMode::kPosition, 0.0, 0.2);
   RunFor(r, 1.0);
@@ -108,7 +112,9 @@ TEST(LiveRobot, FractionOfMaximumSpeedSlowsTheJoint) {
   LiveRobot r(WholeNao(), {});
   const double start = Angle(r, "LShoulderPitch");
   const double vmax =
-      WholeNao()->limits()[static_cast<std::size_t>(WholeNao()->BodyOfJoint("LShoulderPitch"))].velocity_rad_per_s;
+      WholeNao()
+          ->limits()[static_cast<std::size_t>(WholeNao()->BodyOfJoint("LShoulderPitch"))]
+          .velocity_rad_per_s;
   r.SetAngles({"LShoulderPitch"}, {0.0}, 0.1);
   RunFor(r, 0.5);
   const double moved = start - Angle(r, "LShoulderPitch");
@@ -137,10 +143,18 @@ TEST(LiveRobot, RefusesBadCommandsAndKeepsTheLastValidOne) {
   r.SetAngles({"LShoulderPitch"}, {1.0}, 0.5);
   RunFor(r, 0.1);
   const auto before = r.targets_rad();
-  ExpectRefused([&] { r.SetAngles({"LShoulderPitch", "Elbow"}, {0.0, 0.0}, 1.0); }, "unknown joint \"Elbow\"");
+  ExpectRefused(
+      [&] {
+        r.SetAngles({"LShoulderPitch", "Elbow"}, {0.0, 0.0}, 1.0);
+      },
+      "unknown joint \"Elbow\"");
   ExpectRefused([&] { r.SetAngles({"LShoulderPitch"}, {NAN}, 1.0); }, "not a finite number");
   ExpectRefused([&] { r.SetAngles({"LShoulderPitch"}, {3.0}, 1.0); }, "outside its limits");
-  ExpectRefused([&] { r.SetAngles({"LShoulderPitch", "HeadYaw"}, {0.0}, 1.0); }, "2 names but 1 angles");
+  ExpectRefused(
+      [&] {
+        r.SetAngles({"LShoulderPitch", "HeadYaw"}, {0.0}, 1.0);
+      },
+      "2 names but 1 angles");
   ExpectRefused([&] { r.SetAngles({"LShoulderPitch"}, {0.0}, 0.0); }, "fraction of maximum speed");
   ExpectRefused([&] { r.SetAngles({"HeadYaw", "HeadYaw"}, {0.0, 0.1}, 1.0); }, "named twice");
   ExpectRefused([&] { r.CommandHead(HeadMode::kPosition, 0.0, 1.0); }, "HeadPitch");

@@ -14,12 +14,18 @@ namespace evogait::render {
 namespace {
 
 std::array<int, 3> Pixel(const std::vector<std::uint8_t>& img, const Camera& c, int col, int row) {
-  const std::size_t i = (static_cast<std::size_t>(row) * static_cast<std::size_t>(c.width) + static_cast<std::size_t>(col)) * 3;
+  const std::size_t i = (static_cast<std::size_t>(row) * static_cast<std::size_t>(c.width) +
+                         static_cast<std::size_t>(col)) *
+                        3;
   return {img[i], img[i + 1], img[i + 2]};
 }
 
-bool Reddish(const std::array<int, 3>& p) { return p[0] > 90 && p[1] < 40 && p[2] < 40; }
-bool Bluish(const std::array<int, 3>& p) { return p[2] > 90 && p[0] < 40 && p[1] < 40; }
+bool Reddish(const std::array<int, 3>& p) {
+  return p[0] > 90 && p[1] < 40 && p[2] < 40;
+}
+bool Bluish(const std::array<int, 3>& p) {
+  return p[2] > 90 && p[0] < 40 && p[1] < 40;
+}
 
 Box Cube(Eigen::Vector3d centre, double edge, Eigen::Vector3f rgb) {
   Box b;
@@ -40,7 +46,9 @@ Renderer& Shared() {
   return r;
 }
 
-TEST(Renderer, ReportsItsDevice) { EXPECT_FALSE(Shared().device().empty()); }
+TEST(Renderer, ReportsItsDevice) {
+  EXPECT_FALSE(Shared().device().empty());
+}
 
 // Rows come top first: a red cube above the optical axis lands in the upper half, a blue one
 // below it in the lower half, each where the pinhole projection puts it.
@@ -96,7 +104,8 @@ TEST(Renderer, NearerShapesHideFartherOnes) {
     const auto img = Shared().Render(s, c);
     EXPECT_TRUE(Reddish(Pixel(img, c, 160, 120))) << near_first;
     const auto beside = *Project(c, {4.0, 0.35, 0.0});  // inside the far cube, outside the near one
-    EXPECT_TRUE(Bluish(Pixel(img, c, static_cast<int>(beside.x()), static_cast<int>(beside.y())))) << near_first;
+    EXPECT_TRUE(Bluish(Pixel(img, c, static_cast<int>(beside.x()), static_cast<int>(beside.y()))))
+        << near_first;
   }
 }
 
@@ -119,10 +128,12 @@ TEST(Renderer, DrawsTheRobotsBodies) {
   Camera c;
   Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();
   cam.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);
-  cam.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pitched down
+  cam.linear() =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pitched down
   c.optical_in_world = OpticalFrame(cam);
   const auto img = Shared().Render(s, c);
-  const auto at = *Project(c, pose.translation() + Eigen::Vector3d(-0.03, 0, 0));  // the face towards the camera
+  const auto at = *Project(
+      c, pose.translation() + Eigen::Vector3d(-0.03, 0, 0));  // the face towards the camera
   const auto p = Pixel(img, c, static_cast<int>(at.x()), static_cast<int>(at.y()));
   EXPECT_GT(p[0], 90);  // grey, not green carpet
   EXPECT_NEAR(p[0], p[1], 20);

@@ -28,9 +28,9 @@ TEST(Scene, OpticalFrameFollowsRep103) {
   ASSERT_TRUE(centre);
   EXPECT_NEAR(centre->x(), 160.0, 1e-9);
   EXPECT_NEAR(centre->y(), 120.0, 1e-9);
-  EXPECT_LT(Project(c, {2.0, 0.5, 0.0})->x(), 160.0);  // left (+y) -> smaller column
+  EXPECT_LT(Project(c, {2.0, 0.5, 0.0})->x(), 160.0);   // left (+y) -> smaller column
   EXPECT_GT(Project(c, {2.0, 0.0, -0.5})->y(), 120.0);  // down (-z) -> lower row
-  EXPECT_FALSE(Project(c, {-1.0, 0.0, 0.0}));             // behind
+  EXPECT_FALSE(Project(c, {-1.0, 0.0, 0.0}));           // behind
 }
 
 // The field has its carpet and lines; the ball rests on the carpet.
@@ -39,7 +39,8 @@ TEST(Scene, FieldAndBall) {
   AddSplField(s);
   AddBall(1.0, 0.5, s);
   ASSERT_GT(s.boxes.size(), 40u);
-  EXPECT_NEAR(s.boxes[0].pose.translation().z() + s.boxes[0].size_m.z() / 2, 0.0, 1e-12);  // carpet top at z = 0
+  EXPECT_NEAR(s.boxes[0].pose.translation().z() + s.boxes[0].size_m.z() / 2, 0.0,
+              1e-12);  // carpet top at z = 0
   ASSERT_EQ(s.spheres.size(), 1u);
   EXPECT_NEAR(s.spheres[0].centre_m.z() - s.spheres[0].radius_m, 0.0, 1e-12);
   EXPECT_NEAR(s.spheres[0].radius_m, 0.05, 1e-12);

@@ -3,10 +3,10 @@
 // gait, lockstep determinism, refusals, and the topic and type names ROS 2 tools look for.
 #include <gtest/gtest.h>
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <atomic>
 #include <cmath>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <map>
 #include <mutex>
 #include <regex>
@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "evogait/common/json_fields.h"
+#include "evogait/dds/convert.h"
 #include "evogait/dds/participant.h"
 #include "evogait/gait/genome.h"
 #include "evogait/sim/sim_model.h"
@@ -32,10 +33,13 @@ namespace em = evogait_msgs::msg::dds_;
 using evogait::dds::QosClass;
 using evogait::dds::Ros2Topic;
 
-double Seconds(const bi::Time_& t) { return t.sec() + t.nanosec() * 1e-9; }
+double Seconds(const bi::Time_& t) {
+  return t.sec() + t.nanosec() * 1e-9;
+}
 
 gait::Genome GenomeFile(const std::string& name) {
-  return gait::GenomeFromJson(ParseJson(ReadAll(std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/config/genomes/" + name), name));
+  return gait::GenomeFromJson(ParseJson(
+      ReadAll(std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/config/genomes/" + name), name));
 }
 
 // What the client last received, under a lock.
@@ -72,7 +76,9 @@ class Client {
         step_(p_, Ros2Topic("/nao/lockstep/step"), QosClass::kRos2),
         reset_(p_, Ros2Topic("/nao/reset"), QosClass::kRos2),
         clock_reader_(p_, Ros2Topic("/clock"), QosClass::kRos2,
-                      [this](const rosgraph_msgs::msg::dds_::Clock_& c, const auto&) { clock_ = Seconds(c.clock()); }),
+                      [this](const rosgraph_msgs::msg::dds_::Clock_& c, const auto&) {
+                        clock_ = Seconds(c.clock());
+                      }),
         joints_reader_(p_, Ros2Topic("/joint_states"), QosClass::kRos2,
                        [this](const sn::JointState_& j, const auto&) { joints.Add(j); }),
         pose_reader_(p_, Ros2Topic("/nao/pose"), QosClass::kRos2,
@@ -87,10 +93,14 @@ class Client {
                      [this](const sn::CameraInfo_& m, const auto&) { infos.Add(m); }) {}
 
   bool Connected(double timeout_s = 15.0) {
-    return WaitFor([&] { return commands_.MatchedReaders() > 0 && head_.MatchedReaders() > 0 && gait_.MatchedReaders() > 0 &&
-                                step_.MatchedReaders() > 0 && joints_reader_.MatchedWriters() > 0 &&
-                                image_reader_.MatchedWriters() > 0 && clock_ >= 0; },
-                   timeout_s);
+    return WaitFor(
+        [&] {
+          return commands_.MatchedReaders() > 0 && head_.MatchedReaders() > 0 &&
+                 gait_.MatchedReaders() > 0 && step_.MatchedReaders() > 0 &&
+                 joints_reader_.MatchedWriters() > 0 && image_reader_.MatchedWriters() > 0 &&
+                 clock_ >= 0;
+        },
+        timeout_s);
   }
   double clock() const { return clock_; }
 
@@ -113,16 +123,7 @@ class Client {
   void Walk(const gait::Genome& g) {
     em::GaitCommand_ m;
     m.walk(true);
-    m.frequency_hz(g.frequency_hz);
-    m.hip_pitch_amplitude_deg(g.hip_pitch_amplitude_deg);
-    m.hip_pitch_offset_deg(g.hip_pitch_offset_deg);
-    m.knee_pitch_amplitude_deg(g.knee_pitch_amplitude_deg);
-    m.knee_pitch_phase_rad(g.knee_pitch_phase_rad);
-    m.knee_pitch_offset_deg(g.knee_pitch_offset_deg);
-    m.ankle_pitch_amplitude_deg(g.ankle_pitch_amplitude_deg);
-    m.ankle_pitch_phase_rad(g.ankle_pitch_phase_rad);
-    m.ankle_pitch_offset_deg(g.ankle_pitch_offset_deg);
-    m.swing_amplitude(g.swing_amplitude);
+    evogait::dds::GenesToFields(g, m);
     gait_.Write(m);
     gait_.WaitForAcknowledgments(5.0);
   }
@@ -154,10 +155,12 @@ class Client {
   evogait::dds::Writer<sm::UInt32_, sm::UInt32_PubSubType> step_;
   evogait::dds::Writer<sm::Empty_, sm::Empty_PubSubType> reset_;
   std::atomic<double> clock_{-1.0};
-  evogait::dds::Reader<rosgraph_msgs::msg::dds_::Clock_, rosgraph_msgs::msg::dds_::Clock_PubSubType> clock_reader_;
+  evogait::dds::Reader<rosgraph_msgs::msg::dds_::Clock_, rosgraph_msgs::msg::dds_::Clock_PubSubType>
+      clock_reader_;
   evogait::dds::Reader<sn::JointState_, sn::JointState_PubSubType> joints_reader_;
   evogait::dds::Reader<gm::PoseStamped_, gm::PoseStamped_PubSubType> pose_reader_;
-  evogait::dds::Reader<tf2_msgs::msg::dds_::TFMessage_, tf2_msgs::msg::dds_::TFMessage_PubSubType> tf_reader_;
+  evogait::dds::Reader<tf2_msgs::msg::dds_::TFMessage_, tf2_msgs::msg::dds_::TFMessage_PubSubType>
+      tf_reader_;
   evogait::dds::Reader<sm::String_, sm::String_PubSubType> status_reader_;
   evogait::dds::Reader<sn::Image_, sn::Image_PubSubType> image_reader_;
   evogait::dds::Reader<sn::CameraInfo_, sn::CameraInfo_PubSubType> info_reader_;
@@ -203,7 +206,7 @@ class RobotTest : public ServiceTest {
 // Both cameras' images arrive as 320 x 240 rgb8 at 10 Hz of simulated time, each with a
 // camera_info of the same stamp whose fx gives a 60.97 deg horizontal field of view.
 TEST_F(RobotTest, CamerasPublishRgb8At10HzWithCameraInfo) {
-  StartRobot({});
+  StartRobot({"--speed", "0.5"});  // half real time: a loaded machine still renders every frame
   Client c;
   ASSERT_TRUE(c.Connected()) << ReadAll(Log("robot"));
   const double t0 = c.clock();
@@ -230,9 +233,15 @@ TEST_F(RobotTest, CamerasPublishRgb8At10HzWithCameraInfo) {
   EXPECT_NEAR(info.k()[0], 160.0 / std::tan(1.0641 / 2), 1e-6);
   EXPECT_NEAR(info.k()[2], 160.0, 1e-9);
   EXPECT_NEAR(info.k()[5], 120.0, 1e-9);
-  std::set<double> image_stamps;
-  for (const auto& img : images) image_stamps.insert(Seconds(img.header().stamp()));
-  EXPECT_TRUE(image_stamps.count(Seconds(info.header().stamp())));
+  // Each camera_info has the stamp of an image (topics are not ordered with each other: wait).
+  const double stamp = Seconds(infos.front().header().stamp());
+  EXPECT_TRUE(WaitFor(
+      [&] {
+        for (const auto& img : c.images.copy())
+          if (Seconds(img.header().stamp()) == stamp) return true;
+        return false;
+      },
+      5.0));
 }
 
 // /joint_states names every revolute joint of the URDF (read here from its text), with
@@ -241,10 +250,12 @@ TEST_F(RobotTest, JointStatesCarryEveryJointByName) {
   StartRobot({"--no-cameras"});
   Client c;
   ASSERT_TRUE(WaitFor([&] { return c.joints.size() > 3; }, 15.0)) << ReadAll(Log("robot"));
-  const std::string urdf = ReadAll(std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/models/nao/nao_h25_v5.urdf");
+  const std::string urdf =
+      ReadAll(std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/models/nao/nao_h25_v5.urdf");
   std::set<std::string> expected;
   const std::regex revolute("<joint name=\"([A-Za-z]+)\" type=\"revolute\"");
-  for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), revolute); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), revolute);
+       it != std::sregex_iterator(); ++it)
     expected.insert((*it)[1]);
   ASSERT_EQ(expected.size(), 24u);
   const auto j = c.joints.last();
@@ -259,16 +270,20 @@ TEST_F(RobotTest, JointStatesCarryEveryJointByName) {
 TEST_F(RobotTest, TfCarriesEveryLinkInOneTree) {
   StartRobot({"--lockstep", "--no-cameras"});
   Client c;
-  ASSERT_TRUE(WaitFor([&] { return c.tfs.size() > 0 && c.poses.size() > 0; }, 15.0)) << ReadAll(Log("robot"));
-  const std::string urdf = ReadAll(std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/models/nao/nao_h25_v5.urdf");
+  ASSERT_TRUE(WaitFor([&] { return c.tfs.size() > 0 && c.poses.size() > 0; }, 15.0))
+      << ReadAll(Log("robot"));
+  const std::string urdf =
+      ReadAll(std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/models/nao/nao_h25_v5.urdf");
   std::set<std::string> expected = {"CameraTop_optical_frame", "CameraBottom_optical_frame"};
   const std::regex link("<link name=\"([A-Za-z_]+)\"");
-  for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), link); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), link); it != std::sregex_iterator();
+       ++it)
     expected.insert((*it)[1]);
   const auto tf = c.tfs.last();
   std::map<std::string, std::string> parent;
   for (const auto& t : tf.transforms()) {
-    EXPECT_TRUE(parent.emplace(t.child_frame_id(), t.header().frame_id()).second) << t.child_frame_id();
+    EXPECT_TRUE(parent.emplace(t.child_frame_id(), t.header().frame_id()).second)
+        << t.child_frame_id();
     if (t.child_frame_id() == "torso") {
       EXPECT_EQ(t.header().frame_id(), "odom");
       EXPECT_NEAR(t.transform().translation().z(), c.poses.last().pose().position().z(), 1e-3);
@@ -291,7 +306,11 @@ TEST_F(RobotTest, HeadYawTurnsTheViewAtTheJointsSpeed) {
   Client c;
   ASSERT_TRUE(c.Connected()) << ReadAll(Log("robot"));
   ASSERT_TRUE(c.Step(50));
-  ASSERT_TRUE(WaitFor([&] { return c.images.size() > 0 && Seconds(c.images.last().header().stamp()) >= 0.5 - 1e-6; }, 30.0));
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        return c.images.size() > 0 && Seconds(c.images.last().header().stamp()) >= 0.5 - 1e-6;
+      },
+      30.0));
   const double before = BallColumn(c.images.last());
   ASSERT_GT(before, 100.0);
   ASSERT_LT(before, 220.0);
@@ -301,7 +320,8 @@ TEST_F(RobotTest, HeadYawTurnsTheViewAtTheJointsSpeed) {
   EXPECT_LT(JointAngle(c.joints.last(), "HeadYaw"), vmax * 0.03 + 0.01);
   ASSERT_TRUE(c.Step(47));
   EXPECT_NEAR(JointAngle(c.joints.last(), "HeadYaw"), 0.5, 0.01);
-  ASSERT_TRUE(WaitFor([&] { return Seconds(c.images.last().header().stamp()) >= 1.0 - 1e-6; }, 30.0));
+  ASSERT_TRUE(
+      WaitFor([&] { return Seconds(c.images.last().header().stamp()) >= 1.0 - 1e-6; }, 30.0));
   const double after = BallColumn(c.images.last());
   // Turning left (+yaw) moves what is ahead to the right of the image, by about fx * tan(0.5).
   EXPECT_GT(after, before + 60.0) << before << " -> " << after;
@@ -387,7 +407,8 @@ TEST_F(RobotTest, BadCommandsAreRefusedAndTheRobotKeepsRunning) {
   ASSERT_TRUE(WaitFor([&] { return c.clock() > t + 0.3; }, 10.0));
   EXPECT_TRUE(robot_.running());
   c.SetAngles({"HeadYaw"}, {0.3}, 1.0);  // a valid command still works
-  ASSERT_TRUE(WaitFor([&] { return std::abs(JointAngle(c.joints.last(), "HeadYaw") - 0.3) < 0.01; }, 10.0));
+  ASSERT_TRUE(
+      WaitFor([&] { return std::abs(JointAngle(c.joints.last(), "HeadYaw") - 0.3) < 0.01; }, 10.0));
   EXPECT_EQ(robot_.Terminate(), 0);
 }
 
@@ -396,10 +417,11 @@ TEST_F(RobotTest, BadCommandsAreRefusedAndTheRobotKeepsRunning) {
 TEST_F(RobotTest, ExampleClientWalksTheRobotAndSavesAFrame) {
   StartRobot({"--speed", "2"});
   const std::string png = (dir_ / "top.png").string();
-  const RunResult r = RunCommand("FASTRTPS_DEFAULT_PROFILES_FILE=" + std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) +
-                                 "/config/dds/loopback.xml " + BinDir() + "/evogait-nao-client --domain " +
-                                 std::to_string(TestDomain()) + " --genome " + EVOGAIT_SOURCE_DIR_FOR_TESTS +
-                                 "/config/genomes/walking.json --seconds 3 --png " + png);
+  const RunResult r =
+      RunCommand("FASTRTPS_DEFAULT_PROFILES_FILE=" + std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) +
+                 "/config/dds/loopback.xml " + BinDir() + "/evogait-nao-client --domain " +
+                 std::to_string(TestDomain()) + " --genome " + EVOGAIT_SOURCE_DIR_FOR_TESTS +
+                 "/config/genomes/walking.json --seconds 3 --png " + png);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out << ReadAll(Log("robot"));
   std::vector<double> xs;
   std::istringstream lines(r.out);
@@ -438,10 +460,12 @@ TEST_F(RobotTest, TopicAndTypeNamesFollowRos2) {
   auto* factory = DomainParticipantFactory::get_instance();
   factory->load_profiles();
   DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile("evogait.participant", qos) != ReturnCode_t::RETCODE_OK)
+  if (factory->get_participant_qos_from_profile("evogait.participant", qos) !=
+      ReturnCode_t::RETCODE_OK)
     qos = PARTICIPANT_QOS_DEFAULT;
   Discovered seen;
-  DomainParticipant* p = factory->create_participant(static_cast<DomainId_t>(TestDomain()), qos, &seen);
+  DomainParticipant* p =
+      factory->create_participant(static_cast<DomainId_t>(TestDomain()), qos, &seen);
   ASSERT_NE(p, nullptr);
   const std::map<std::string, std::string> writers = {
       {"rt/joint_states", "sensor_msgs::msg::dds_::JointState_"},

@@ -33,7 +33,8 @@ LiveRobot::LiveRobot(std::shared_ptr<const sim::SimModel> model, const LiveOptio
     ThrowInvalid("live robot: the model must actuate the whole body (Scope::kWholeBody)");
   Validate(options_);
   const double dt = options_.physics.time_step_s;
-  steps_per_tick_ = std::max(1LL, static_cast<long long>(std::llround(1.0 / options_.servo.control_rate_hz / dt)));
+  steps_per_tick_ = std::max(
+      1LL, static_cast<long long>(std::llround(1.0 / options_.servo.control_rate_hz / dt)));
   period_s_ = static_cast<double>(steps_per_tick_) * dt;
   head_yaw_ = model_->BodyOfJoint("HeadYaw");
   head_pitch_ = model_->BodyOfJoint("HeadPitch");
@@ -50,23 +51,27 @@ void LiveRobot::Place() {
   goal_ = model_->Posture(gait::NeutralPosture());
   target_ = goal_;
   rate_rad_per_s_.assign(goal_.size(), 0.0);
-  for (std::size_t b = 1; b < goal_.size(); ++b) rate_rad_per_s_[b] = model_->limits()[b].velocity_rad_per_s;
+  for (std::size_t b = 1; b < goal_.size(); ++b)
+    rate_rad_per_s_[b] = model_->limits()[b].velocity_rad_per_s;
   head_velocity_.reset();
   gait_.reset();
   last_velocity_ = engine_->TorsoLinearVelocity();
   acceleration_.setZero();
 }
 
-int LiveRobot::Body(const std::string& joint) const { return model_->BodyOfJoint(joint); }
+int LiveRobot::Body(const std::string& joint) const {
+  return model_->BodyOfJoint(joint);
+}
 
-void LiveRobot::SetAngles(const std::vector<std::string>& names, const std::vector<double>& angles_rad,
-                          double fraction_max_speed) {
+void LiveRobot::SetAngles(const std::vector<std::string>& names,
+                          const std::vector<double>& angles_rad, double fraction_max_speed) {
   if (names.empty()) ThrowInvalid("joint command: no joint named");
   if (names.size() != angles_rad.size())
     ThrowInvalid("joint command: " + std::to_string(names.size()) + " names but " +
                  std::to_string(angles_rad.size()) + " angles");
   if (!(fraction_max_speed > 0.0 && fraction_max_speed <= 1.0))
-    ThrowInvalid("joint command: fraction of maximum speed " + Num(fraction_max_speed) + " is not in (0, 1]");
+    ThrowInvalid("joint command: fraction of maximum speed " + Num(fraction_max_speed) +
+                 " is not in (0, 1]");
   std::set<std::string> seen;
   std::vector<std::pair<int, double>> goals;
   bool has_left_yaw = false;
@@ -79,8 +84,8 @@ void LiveRobot::SetAngles(const std::vector<std::string>& names, const std::vect
     if (!std::isfinite(a)) ThrowInvalid("joint command: " + n + " angle is not a finite number");
     const auto& lim = model_->limits()[static_cast<std::size_t>(b)];
     if (a < lim.lower_rad || a > lim.upper_rad)
-      ThrowInvalid("joint command: " + n + " angle " + Num(a) + " rad is outside its limits [" + Num(lim.lower_rad) +
-                   ", " + Num(lim.upper_rad) + "]");
+      ThrowInvalid("joint command: " + n + " angle " + Num(a) + " rad is outside its limits [" +
+                   Num(lim.lower_rad) + ", " + Num(lim.upper_rad) + "]");
     if (gait_ && model_->leg_side()[static_cast<std::size_t>(b)] != sim::LegSide::kNone)
       ThrowInvalid("joint command: " + n + " is driven by the running gait; stop the gait first");
     if (gait_ && (b == l_hip_yaw_ || b == r_hip_yaw_))
@@ -102,16 +107,17 @@ void LiveRobot::SetAngles(const std::vector<std::string>& names, const std::vect
 }
 
 void LiveRobot::CommandHead(HeadMode mode, double yaw, double pitch) {
-  if (!std::isfinite(yaw) || !std::isfinite(pitch)) ThrowInvalid("head command: yaw and pitch must be finite numbers");
+  if (!std::isfinite(yaw) || !std::isfinite(pitch))
+    ThrowInvalid("head command: yaw and pitch must be finite numbers");
   const auto& ly = model_->limits()[static_cast<std::size_t>(head_yaw_)];
   const auto& lp = model_->limits()[static_cast<std::size_t>(head_pitch_)];
   if (mode == HeadMode::kPosition) {
     if (yaw < ly.lower_rad || yaw > ly.upper_rad)
-      ThrowInvalid("head command: HeadYaw " + Num(yaw) + " rad is outside its limits [" + Num(ly.lower_rad) + ", " +
-                   Num(ly.upper_rad) + "]");
+      ThrowInvalid("head command: HeadYaw " + Num(yaw) + " rad is outside its limits [" +
+                   Num(ly.lower_rad) + ", " + Num(ly.upper_rad) + "]");
     if (pitch < lp.lower_rad || pitch > lp.upper_rad)
-      ThrowInvalid("head command: HeadPitch " + Num(pitch) + " rad is outside its limits [" + Num(lp.lower_rad) + ", " +
-                   Num(lp.upper_rad) + "]");
+      ThrowInvalid("head command: HeadPitch " + Num(pitch) + " rad is outside its limits [" +
+                   Num(lp.lower_rad) + ", " + Num(lp.upper_rad) + "]");
     head_velocity_.reset();
     goal_[static_cast<std::size_t>(head_yaw_)] = yaw;
     goal_[static_cast<std::size_t>(head_pitch_)] = pitch;
@@ -120,7 +126,8 @@ void LiveRobot::CommandHead(HeadMode mode, double yaw, double pitch) {
     return;
   }
   if (std::abs(yaw) > ly.velocity_rad_per_s)
-    ThrowInvalid("head command: HeadYaw speed " + Num(yaw) + " rad/s is above its limit " + Num(ly.velocity_rad_per_s));
+    ThrowInvalid("head command: HeadYaw speed " + Num(yaw) + " rad/s is above its limit " +
+                 Num(ly.velocity_rad_per_s));
   if (std::abs(pitch) > lp.velocity_rad_per_s)
     ThrowInvalid("head command: HeadPitch speed " + Num(pitch) + " rad/s is above its limit " +
                  Num(lp.velocity_rad_per_s));
@@ -149,7 +156,9 @@ void LiveRobot::StopGait() {
   }
 }
 
-void LiveRobot::Reset() { Place(); }
+void LiveRobot::Reset() {
+  Place();
+}
 
 void LiveRobot::Tick() {
   const double dt = period_s_;
@@ -158,8 +167,8 @@ void LiveRobot::Tick() {
     for (int k = 0; k < 2; ++k) {
       const auto b = static_cast<std::size_t>(bodies[k]);
       const auto& lim = model_->limits()[b];
-      goal_[b] = std::clamp(target_[b] + (*head_velocity_)[static_cast<std::size_t>(k)] * dt, lim.lower_rad,
-                            lim.upper_rad);
+      goal_[b] = std::clamp(target_[b] + (*head_velocity_)[static_cast<std::size_t>(k)] * dt,
+                            lim.lower_rad, lim.upper_rad);
       rate_rad_per_s_[b] = lim.velocity_rad_per_s;
     }
   }
@@ -174,7 +183,8 @@ void LiveRobot::Tick() {
       const int b = model_->body_of_leg_joint()[j];
       if (b <= 0) continue;
       const auto ub = static_cast<std::size_t>(b);
-      target_[ub] = goal_[ub] = std::clamp(legs[j], model_->limits()[ub].lower_rad, model_->limits()[ub].upper_rad);
+      target_[ub] = goal_[ub] =
+          std::clamp(legs[j], model_->limits()[ub].lower_rad, model_->limits()[ub].upper_rad);
     }
   }
   engine_->SetBodyTargets(target_);

@@ -70,10 +70,12 @@ Mesh Upload(const std::vector<float>& data) {
   glBindVertexArray(m.vao);
   glGenBuffers(1, &m.vbo);
   glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+               GL_STATIC_DRAW);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
   glEnableVertexAttribArray(1);
   m.vertices = static_cast<GLsizei>(data.size() / 6);
   return m;
@@ -113,7 +115,8 @@ std::vector<float> SphereVertices() {
   auto point = [&](int i, int j) {
     const double theta = std::numbers::pi * j / stacks, phi = 2 * std::numbers::pi * i / slices;
     const Eigen::Vector3f p(static_cast<float>(std::sin(theta) * std::cos(phi)),
-                            static_cast<float>(std::sin(theta) * std::sin(phi)), static_cast<float>(std::cos(theta)));
+                            static_cast<float>(std::sin(theta) * std::sin(phi)),
+                            static_cast<float>(std::cos(theta)));
     v.insert(v.end(), {p.x(), p.y(), p.z(), p.x(), p.y(), p.z()});
   };
   for (int j = 0; j < stacks; ++j) {
@@ -156,7 +159,8 @@ struct Renderer::Impl {
   int width = 0, height = 0;
 
   void MakeCurrent() {
-    if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) Unavailable("eglMakeCurrent failed");
+    if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+      Unavailable("eglMakeCurrent failed");
   }
 
   void Resize(int w, int h) {
@@ -197,7 +201,8 @@ struct Renderer::Impl {
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   auto& im = *impl_;
   im.display = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (im.display == EGL_NO_DISPLAY) Unavailable("no EGL surfaceless display (is Mesa's libegl-mesa0 installed?)");
+  if (im.display == EGL_NO_DISPLAY)
+    Unavailable("no EGL surfaceless display (is Mesa's libegl-mesa0 installed?)");
   EGLint major = 0, minor = 0;
   if (!eglInitialize(im.display, &major, &minor)) Unavailable("eglInitialize failed");
   if (!eglBindAPI(EGL_OPENGL_API)) Unavailable("eglBindAPI(EGL_OPENGL_API) failed");
@@ -211,8 +216,12 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
     if (!eglChooseConfig(im.display, config_attributes, &config, 1, &configs) || configs < 1)
       Unavailable("no EGL config for desktop OpenGL");
   }
-  const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                       EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+  const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                       3,
+                                       EGL_CONTEXT_MINOR_VERSION,
+                                       3,
+                                       EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                       EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                        EGL_NONE};
   im.context = eglCreateContext(im.display, config, EGL_NO_CONTEXT, context_attributes);
   if (im.context == EGL_NO_CONTEXT) Unavailable("cannot create an OpenGL 3.3 core context");
@@ -295,7 +304,8 @@ std::vector<std::uint8_t> Renderer::Render(const Scene& scene, const Camera& cam
   }
   glFinish();
 
-  const auto w = static_cast<std::size_t>(camera.width), h = static_cast<std::size_t>(camera.height);
+  const auto w = static_cast<std::size_t>(camera.width),
+             h = static_cast<std::size_t>(camera.height);
   std::vector<std::uint8_t> bottom_first(w * h * 3);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, camera.width, camera.height, GL_RGB, GL_UNSIGNED_BYTE, bottom_first.data());
@@ -307,9 +317,10 @@ std::vector<std::uint8_t> Renderer::Render(const Scene& scene, const Camera& cam
 }
 
 std::vector<std::uint8_t> EncodePng(const std::vector<std::uint8_t>& rgb, int width, int height) {
-  if (width <= 0 || height <= 0 || rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3)
-    ThrowInvalid("png: " + std::to_string(rgb.size()) + " bytes are not a " + std::to_string(width) + " x " +
-                 std::to_string(height) + " rgb8 image");
+  if (width <= 0 || height <= 0 ||
+      rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3)
+    ThrowInvalid("png: " + std::to_string(rgb.size()) + " bytes are not a " +
+                 std::to_string(width) + " x " + std::to_string(height) + " rgb8 image");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (!png) throw Error(ErrorCode::kInternal, "png: cannot create the encoder");
   png_infop info = png_create_info_struct(png);
@@ -325,11 +336,14 @@ std::vector<std::uint8_t> EncodePng(const std::vector<std::uint8_t>& rgb, int wi
         o->insert(o->end(), data, data + n);
       },
       nullptr);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int row = 0; row < height; ++row)
-    png_write_row(png, const_cast<png_bytep>(&rgb[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) * 3]));
+    png_write_row(png,
+                  const_cast<png_bytep>(
+                      &rgb[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) * 3]));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return out;

@@ -18,8 +18,10 @@ constexpr double kLineThicknessM = 0.002;
 void Line(Eigen::Vector2d a, Eigen::Vector2d b, Scene& s) {
   const Eigen::Vector2d d = b - a;
   Box box;
-  box.pose.translation() = Eigen::Vector3d((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, kLineThicknessM / 2);
-  box.pose.linear() = Eigen::AngleAxisd(std::atan2(d.y(), d.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  box.pose.translation() =
+      Eigen::Vector3d((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, kLineThicknessM / 2);
+  box.pose.linear() =
+      Eigen::AngleAxisd(std::atan2(d.y(), d.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   box.size_m = Eigen::Vector3d(d.norm() + kLineWidthM, kLineWidthM, kLineThicknessM);
   box.rgb = kWhite;
   s.boxes.push_back(box);
@@ -27,7 +29,8 @@ void Line(Eigen::Vector2d a, Eigen::Vector2d b, Scene& s) {
 
 }  // namespace
 
-void AddRobot(const robot::BodyTree& tree, const std::vector<Eigen::Isometry3d>& body_poses, Scene& scene) {
+void AddRobot(const robot::BodyTree& tree, const std::vector<Eigen::Isometry3d>& body_poses,
+              Scene& scene) {
   for (std::size_t b = 0; b < tree.bodies.size() && b < body_poses.size(); ++b) {
     const auto& body = tree.bodies[b];
     for (std::size_t k = 0; k < body.collisions.size(); ++k) {
@@ -66,7 +69,8 @@ void AddSplField(Scene& s) {
   Line({0, -hy}, {0, hy}, s);
   const int segments = 32;
   for (int i = 0; i < segments; ++i) {
-    const double a0 = 2 * std::numbers::pi * i / segments, a1 = 2 * std::numbers::pi * (i + 1) / segments;
+    const double a0 = 2 * std::numbers::pi * i / segments,
+                 a1 = 2 * std::numbers::pi * (i + 1) / segments;
     Line({0.75 * std::cos(a0), 0.75 * std::sin(a0)}, {0.75 * std::cos(a1), 0.75 * std::sin(a1)}, s);
   }
   for (double side : {-1.0, 1.0}) {

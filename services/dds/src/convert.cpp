@@ -6,33 +6,11 @@ namespace evogait::dds {
 
 msg::GaitGenes ToMsg(const gait::Genome& g) {
   msg::GaitGenes m;
-  m.frequency_hz(g.frequency_hz);
-  m.hip_pitch_amplitude_deg(g.hip_pitch_amplitude_deg);
-  m.hip_pitch_offset_deg(g.hip_pitch_offset_deg);
-  m.knee_pitch_amplitude_deg(g.knee_pitch_amplitude_deg);
-  m.knee_pitch_phase_rad(g.knee_pitch_phase_rad);
-  m.knee_pitch_offset_deg(g.knee_pitch_offset_deg);
-  m.ankle_pitch_amplitude_deg(g.ankle_pitch_amplitude_deg);
-  m.ankle_pitch_phase_rad(g.ankle_pitch_phase_rad);
-  m.ankle_pitch_offset_deg(g.ankle_pitch_offset_deg);
-  m.swing_amplitude(g.swing_amplitude);
+  GenesToFields(g, m);
   return m;
 }
 
-gait::Genome FromMsg(const msg::GaitGenes& m) {
-  gait::Genome g;
-  g.frequency_hz = m.frequency_hz();
-  g.hip_pitch_amplitude_deg = m.hip_pitch_amplitude_deg();
-  g.hip_pitch_offset_deg = m.hip_pitch_offset_deg();
-  g.knee_pitch_amplitude_deg = m.knee_pitch_amplitude_deg();
-  g.knee_pitch_phase_rad = m.knee_pitch_phase_rad();
-  g.knee_pitch_offset_deg = m.knee_pitch_offset_deg();
-  g.ankle_pitch_amplitude_deg = m.ankle_pitch_amplitude_deg();
-  g.ankle_pitch_phase_rad = m.ankle_pitch_phase_rad();
-  g.ankle_pitch_offset_deg = m.ankle_pitch_offset_deg();
-  g.swing_amplitude = m.swing_amplitude();
-  return g;
-}
+gait::Genome FromMsg(const msg::GaitGenes& m) { return GenesFromFields(m); }
 
 void FillResult(const sim::TrialResult& r, msg::EvaluationResult& m) {
   std::vector<msg::Indicator> values;

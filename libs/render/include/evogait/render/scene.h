@@ -14,8 +14,8 @@ namespace evogait::render {
 
 struct Box {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // centre and orientation, world
-  Eigen::Vector3d size_m = Eigen::Vector3d::Ones();         // full edge lengths
-  Eigen::Vector3f rgb = Eigen::Vector3f::Ones();            // 0..1
+  Eigen::Vector3d size_m = Eigen::Vector3d::Ones();        // full edge lengths
+  Eigen::Vector3f rgb = Eigen::Vector3f::Ones();           // 0..1
 };
 
 struct Sphere {
@@ -32,7 +32,8 @@ struct Scene {
 
 // Every collision shape of every body of `tree` at `body_poses` (world, index = body): boxes
 // as they are, spheres and cylinders as their bounding boxes. Feet are darker than the rest.
-void AddRobot(const robot::BodyTree& tree, const std::vector<Eigen::Isometry3d>& body_poses, Scene& scene);
+void AddRobot(const robot::BodyTree& tree, const std::vector<Eigen::Isometry3d>& body_poses,
+              Scene& scene);
 // The carpet (a 12 x 9 m green slab whose top is z = 0) and the white lines of a 9 x 6 m SPL
 // field centred on the origin: border, halfway line, centre circle (0.75 m radius), penalty
 // areas (0.6 x 2.2 m) and marks, 5 cm wide.

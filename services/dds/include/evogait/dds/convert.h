@@ -9,6 +9,37 @@
 
 namespace evogait::dds {
 
+// The ten genes into and out of any message with one accessor per gene under its Table I
+// name (msg::GaitGenes, evogait_msgs::msg::dds_::GaitCommand_).
+template <class M>
+void GenesToFields(const gait::Genome& g, M& m) {
+  m.frequency_hz(g.frequency_hz);
+  m.hip_pitch_amplitude_deg(g.hip_pitch_amplitude_deg);
+  m.hip_pitch_offset_deg(g.hip_pitch_offset_deg);
+  m.knee_pitch_amplitude_deg(g.knee_pitch_amplitude_deg);
+  m.knee_pitch_phase_rad(g.knee_pitch_phase_rad);
+  m.knee_pitch_offset_deg(g.knee_pitch_offset_deg);
+  m.ankle_pitch_amplitude_deg(g.ankle_pitch_amplitude_deg);
+  m.ankle_pitch_phase_rad(g.ankle_pitch_phase_rad);
+  m.ankle_pitch_offset_deg(g.ankle_pitch_offset_deg);
+  m.swing_amplitude(g.swing_amplitude);
+}
+template <class M>
+gait::Genome GenesFromFields(const M& m) {
+  gait::Genome g;
+  g.frequency_hz = m.frequency_hz();
+  g.hip_pitch_amplitude_deg = m.hip_pitch_amplitude_deg();
+  g.hip_pitch_offset_deg = m.hip_pitch_offset_deg();
+  g.knee_pitch_amplitude_deg = m.knee_pitch_amplitude_deg();
+  g.knee_pitch_phase_rad = m.knee_pitch_phase_rad();
+  g.knee_pitch_offset_deg = m.knee_pitch_offset_deg();
+  g.ankle_pitch_amplitude_deg = m.ankle_pitch_amplitude_deg();
+  g.ankle_pitch_phase_rad = m.ankle_pitch_phase_rad();
+  g.ankle_pitch_offset_deg = m.ankle_pitch_offset_deg();
+  g.swing_amplitude = m.swing_amplitude();
+  return g;
+}
+
 msg::GaitGenes ToMsg(const gait::Genome& g);
 gait::Genome FromMsg(const msg::GaitGenes& m);
 
