@@ -89,6 +89,35 @@ void Validate(const RobotConfig& c) {
     ThrowInvalid("ball: must be finite");
 }
 
+HeadCameras FindHeadCameras(const sim::SimModel& m) {
+  HeadCameras h;
+  h.head_body = m.tree().BodyOfLink("Head");
+  if (h.head_body < 0) ThrowInvalid("robot model: no Head link for the cameras");
+  h.top_in_head = robot::LinkInBody(m.robot(), m.tree(), m.held_angles_rad(), "CameraTop_frame");
+  h.bottom_in_head =
+      robot::LinkInBody(m.robot(), m.tree(), m.held_angles_rad(), "CameraBottom_frame");
+  return h;
+}
+
+render::Scene LiveScene(const sim::SimModel& model,
+                        const std::vector<Eigen::Isometry3d>& body_poses,
+                        const RobotConfig& config) {
+  render::Scene scene;
+  render::AddSplField(scene);
+  render::AddBall(config.ball_xy_m[0], config.ball_xy_m[1], scene);
+  render::AddRobot(model.tree(), body_poses, scene);
+  return scene;
+}
+
+render::Camera CameraAt(const RobotConfig& config, const Eigen::Isometry3d& head_pose,
+                        const Eigen::Isometry3d& in_head) {
+  render::Camera c;
+  c.optical_in_world = render::OpticalFrame(head_pose * in_head);
+  c.width = config.image_width;
+  c.height = config.image_height;
+  return c;
+}
+
 struct RobotApp::Dds {
   dds::Participant participant;
   Writer<rosgraph_msgs::msg::dds_::Clock_, rosgraph_msgs::msg::dds_::Clock_PubSubType> clock;
@@ -133,18 +162,9 @@ struct RobotApp::Cameras {
   bool stop = false;
   unsigned long long rendered = 0, dropped = 0;
   std::thread thread;
-  int head_body = -1;
-  Eigen::Isometry3d top_in_head, bottom_in_head;
+  HeadCameras head;
 
-  explicit Cameras(RobotApp& a) : app(a) {
-    const auto& m = *app.model_;
-    const std::map<std::string, double> none;
-    head_body = m.tree().BodyOfLink("Head");
-    if (head_body < 0) ThrowInvalid("robot model: no Head link for the cameras");
-    // The camera frames are fixed to the head: their pose in the head body's frame.
-    top_in_head = robot::LinkInBody(m.robot(), m.tree(), m.held_angles_rad(), "CameraTop_frame");
-    bottom_in_head =
-        robot::LinkInBody(m.robot(), m.tree(), m.held_angles_rad(), "CameraBottom_frame");
+  explicit Cameras(RobotApp& a) : app(a), head(FindHeadCameras(*app.model_)) {
     thread = std::thread([this] { Loop(); });
   }
   ~Cameras() {
@@ -162,14 +182,6 @@ struct RobotApp::Cameras {
       pending = std::move(f);
     }
     cv.notify_one();
-  }
-  render::Camera CameraAt(const Eigen::Isometry3d& head_pose,
-                          const Eigen::Isometry3d& in_head) const {
-    render::Camera c;
-    c.optical_in_world = render::OpticalFrame(head_pose * in_head);
-    c.width = app.config_.image_width;
-    c.height = app.config_.image_height;
-    return c;
   }
   void Loop() {
     std::unique_ptr<render::Renderer> renderer;
@@ -189,15 +201,12 @@ struct RobotApp::Cameras {
         f = std::move(*pending);
         pending.reset();
       }
-      render::Scene scene;
-      render::AddSplField(scene);
-      render::AddBall(app.config_.ball_xy_m[0], app.config_.ball_xy_m[1], scene);
-      render::AddRobot(app.model_->tree(), f.body_poses, scene);
-      const Eigen::Isometry3d head = f.body_poses[static_cast<std::size_t>(head_body)];
-      Publish(*renderer, scene, CameraAt(head, top_in_head), "CameraTop_optical_frame", f.t_s,
-              app.dds_->top_image, app.dds_->top_info);
-      Publish(*renderer, scene, CameraAt(head, bottom_in_head), "CameraBottom_optical_frame", f.t_s,
-              app.dds_->bottom_image, app.dds_->bottom_info);
+      const render::Scene scene = LiveScene(*app.model_, f.body_poses, app.config_);
+      const Eigen::Isometry3d head_pose = f.body_poses[static_cast<std::size_t>(head.head_body)];
+      Publish(*renderer, scene, CameraAt(app.config_, head_pose, head.top_in_head),
+              "CameraTop_optical_frame", f.t_s, app.dds_->top_image, app.dds_->top_info);
+      Publish(*renderer, scene, CameraAt(app.config_, head_pose, head.bottom_in_head),
+              "CameraBottom_optical_frame", f.t_s, app.dds_->bottom_image, app.dds_->bottom_info);
       ++rendered;
     }
   }

@@ -22,6 +22,7 @@
 #include <variant>
 
 #include "evogait/live/live_robot.h"
+#include "evogait/render/scene.h"
 
 namespace evogait::robot_service {
 
@@ -55,6 +56,21 @@ struct RobotConfig {
 };
 // Throws Error(kInvalidArgument) naming the bad field.
 void Validate(const RobotConfig& config);
+
+// The head cameras of `model`: the body they are fixed to and their frames in it (URDF links
+// CameraTop_frame, CameraBottom_frame). Throws Error(kInvalidArgument) without a Head link.
+struct HeadCameras {
+  int head_body = -1;
+  Eigen::Isometry3d top_in_head, bottom_in_head;
+};
+HeadCameras FindHeadCameras(const sim::SimModel& model);
+// What the cameras see at these body poses: the field, the ball and the robot.
+render::Scene LiveScene(const sim::SimModel& model,
+                        const std::vector<Eigen::Isometry3d>& body_poses,
+                        const RobotConfig& config);
+// One camera at `in_head` on a head at `head_pose`, with the configured image size.
+render::Camera CameraAt(const RobotConfig& config, const Eigen::Isometry3d& head_pose,
+                        const Eigen::Isometry3d& in_head);
 
 class RobotApp {
  public:

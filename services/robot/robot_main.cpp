@@ -25,18 +25,11 @@ int Snapshot(const evogait::robot_service::RobotConfig& config,
     live::LiveRobot robot(model, config.live);
     for (int k = 0; k < 50; ++k) robot.Tick();  // half a second: the servos settle
     const auto poses = robot.BodyPoses();
-    render::Scene scene;
-    render::AddSplField(scene);
-    render::AddBall(config.ball_xy_m[0], config.ball_xy_m[1], scene);
-    render::AddRobot(model->tree(), poses, scene);
-    const std::string link = camera == "bottom" ? "CameraBottom_frame" : "CameraTop_frame";
-    const Eigen::Isometry3d in_head =
-        robot::LinkInBody(model->robot(), model->tree(), model->held_angles_rad(), link);
-    render::Camera c;
-    c.optical_in_world = render::OpticalFrame(
-        poses[static_cast<std::size_t>(model->tree().BodyOfLink("Head"))] * in_head);
-    c.width = config.image_width;
-    c.height = config.image_height;
+    const robot_service::HeadCameras head = robot_service::FindHeadCameras(*model);
+    const render::Camera c =
+        robot_service::CameraAt(config, poses[static_cast<std::size_t>(head.head_body)],
+                                camera == "bottom" ? head.bottom_in_head : head.top_in_head);
+    const render::Scene scene = robot_service::LiveScene(*model, poses, config);
     render::Renderer renderer;
     const auto png = render::EncodePng(renderer.Render(scene, c), c.width, c.height);
     std::ofstream out(path, std::ios::binary);
