@@ -1103,6 +1103,19 @@ TEST_F(GatewayTest, FieldNamesMatchTheGoldenFile) {
     for (int i = 0; i < 2; ++i) s->InsertEvaluation(Row(id, 0, i, 0.2 + 0.1 * i));
     s->InsertGeneration({id, 0, 0.3, 0.25, 0.2, 0.01, 2, ""});
   }
+  // The two rows a second apart, so that the rate (and so eta_s) is a number, not null as when
+  // both land in the same millisecond.
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(db_path_.c_str(), &db), SQLITE_OK);
+    sqlite3_busy_timeout(db, 10000);
+    EXPECT_EQ(sqlite3_exec(db,
+                           "UPDATE evaluations SET created_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now', '-1 second') "
+                           "WHERE individual = 0",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
+  }
   const std::string e = "/api/v1/experiments/" + std::to_string(id);
   std::map<std::string, std::map<std::string, std::string>> shapes;
   auto add = [&](const std::string& name, const Reply& r) {
