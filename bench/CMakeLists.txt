@@ -13,3 +13,7 @@ target_link_libraries(system_bench PRIVATE evogait_local_evaluator CLI11::CLI11 
 target_compile_definitions(system_bench PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")
 add_dependencies(system_bench evogait-evolution evogait-simulator evogait-gateway)
 evogait_target_defaults(system_bench)
+
+add_executable(speed_bench speed_bench.cpp)
+target_link_libraries(speed_bench PRIVATE evogait_sim CLI11::CLI11)
+evogait_target_defaults(speed_bench)

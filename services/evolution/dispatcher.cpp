@@ -5,10 +5,12 @@
 
 namespace evogait::evolution {
 
-void Dispatcher::WorkerSeen(const std::string& worker_id, int capacity, double now_s) {
-  Worker& w = workers_[worker_id];
+bool Dispatcher::WorkerSeen(const std::string& worker_id, int capacity, double now_s) {
+  const auto [it, added] = workers_.try_emplace(worker_id);
+  Worker& w = it->second;
   w.capacity = std::max(0, capacity);
   w.last_seen_s = now_s;
+  return added;
 }
 
 void Dispatcher::Requeue(const TaskKey& t) {

@@ -44,7 +44,9 @@ class Dispatcher {
  public:
   explicit Dispatcher(DispatcherOptions options = {}) : options_(options) {}
 
-  void WorkerSeen(const std::string& worker_id, int capacity, double now_s);
+  // Returns true when the worker was not known (a new worker, or one back after it expired).
+  bool WorkerSeen(const std::string& worker_id, int capacity, double now_s);
+  std::size_t live_workers() const { return workers_.size(); }
   // Declares silent workers dead and requeues their trials; returns the dead workers' ids.
   std::vector<std::string> ExpireWorkers(double now_s);
   void Enqueue(const TaskKey& task);

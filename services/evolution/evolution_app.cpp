@@ -139,7 +139,9 @@ EvolutionApp::EvolutionApp(EvolutionConfig config) : config_(std::move(config)),
         if (s.protocol_version() != dds::kProtocolVersion) return;
         {
           std::lock_guard<std::mutex> lock(mutex_);
-          dispatcher_.WorkerSeen(s.worker_id(), s.capacity(), Now());
+          if (dispatcher_.WorkerSeen(s.worker_id(), s.capacity(), Now()))
+            spdlog::info("worker {} joined, capacity {} ({} live)", s.worker_id(), s.capacity(),
+                         dispatcher_.live_workers());
         }
         wake_.notify_all();
       });
