@@ -17,3 +17,7 @@ evogait_target_defaults(system_bench)
 add_executable(speed_bench speed_bench.cpp)
 target_link_libraries(speed_bench PRIVATE evogait_sim CLI11::CLI11)
 evogait_target_defaults(speed_bench)
+
+add_executable(store_bench store_bench.cpp)
+target_link_libraries(store_bench PRIVATE evogait_store CLI11::CLI11)
+evogait_target_defaults(store_bench)

@@ -7,7 +7,8 @@
 //     value); the same for other steps and iteration counts, with their speed;
 //  3. the trial's own cost: stepping the same world with the same controller and nothing else,
 //     against the default trial, the trial recording its trajectory and the trial with a push.
-//   speed_bench [--rounds 5] [--seeds 4] [--noise-deg 0.2] [--threads 2] [--sections speed,accuracy,overhead]
+//   speed_bench [--rounds 5] [--seeds 4] [--noise-deg 0.2] [--threads 2] [--sections
+//   speed,accuracy,overhead]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -43,7 +44,9 @@ gait::Genome Genome(const std::string& name) {
   return gait::GenomeFromJson(ParseJson(ss.str(), path));
 }
 
-double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -60,7 +63,9 @@ std::string Fixed(double v, int digits) {
   return o.str();
 }
 
-std::string Kilo(double steps_per_s) { return Fixed(steps_per_s / 1000.0, 1) + "k"; }
+std::string Kilo(double steps_per_s) {
+  return Fixed(steps_per_s / 1000.0, 1) + "k";
+}
 
 // Steps per second of one trial.
 struct Timed {
@@ -74,7 +79,8 @@ Timed TimeTrial(const gait::Genome& g, const sim::TrialOptions& o) {
   return {r, static_cast<double>(r.physics_steps) / s};
 }
 
-sim::TrialOptions Options(double step_s, int iterations, sim::EngineKind engine = sim::EngineKind::kBullet) {
+sim::TrialOptions Options(double step_s, int iterations,
+                          sim::EngineKind engine = sim::EngineKind::kBullet) {
   sim::TrialOptions o;
   o.engine = engine;
   o.physics.time_step_s = step_s;
@@ -109,9 +115,11 @@ void Parallel(std::vector<std::function<void()>>& jobs, int threads) {
 
 void SpeedSection(const std::vector<std::string>& gaits, int rounds) {
   std::cout << "### Ours against MuJoCo\n\n"
-            << "The default trial (1 s settle + 10 s gait at a 2 ms step, 10 solver iterations) in each engine, "
+            << "The default trial (1 s settle + 10 s gait at a 2 ms step, 10 solver iterations) in "
+               "each engine, "
             << rounds << " interleaved rounds, medians.\n\n"
-            << "| gait | Bullet: steps/s | MuJoCo: steps/s | **Bullet / MuJoCo** | Bullet outcome | MuJoCo outcome |\n"
+            << "| gait | Bullet: steps/s | MuJoCo: steps/s | **Bullet / MuJoCo** | Bullet outcome "
+               "| MuJoCo outcome |\n"
             << "|---|---|---|---|---|---|\n";
   std::vector<double> ratios;
   for (const auto& name : gaits) {
@@ -128,8 +136,8 @@ void SpeedSection(const std::vector<std::string>& gaits, int rounds) {
     }
     const double ratio = Median(b) / Median(m);
     ratios.push_back(ratio);
-    std::cout << "| " << name << " | " << Kilo(Median(b)) << " | " << Kilo(Median(m)) << " | **" << Fixed(ratio, 2)
-              << "** | " << Outcome(rb) << " | " << Outcome(rm) << " |\n";
+    std::cout << "| " << name << " | " << Kilo(Median(b)) << " | " << Kilo(Median(m)) << " | **"
+              << Fixed(ratio, 2) << "** | " << Outcome(rb) << " | " << Outcome(rm) << " |\n";
   }
   std::cout << "\nMedian over the gaits: Bullet steps " << Fixed(Median(ratios), 2)
             << "× as many physics steps per second as MuJoCo.\n\n";
@@ -141,14 +149,17 @@ struct Setting {
   int iterations;
 };
 
-void AccuracySection(const std::vector<std::string>& gaits, int seeds, double noise_deg, int threads, int rounds) {
+void AccuracySection(const std::vector<std::string>& gaits, int seeds, double noise_deg,
+                     int threads, int rounds) {
   const Setting reference{"reference", 0.0005, 50};
-  const std::vector<Setting> settings = {
-      {"default", 0.002, 10}, {"", 0.002, 5}, {"", 0.002, 20}, {"", 0.004, 10}, {"", 0.001, 10}};
+  const std::vector<Setting> settings = {{"default", 0.002, 10}, {"", 0.002, 5},  {"", 0.002, 20},
+                                         {"", 0.002, 50},        {"", 0.004, 10}, {"", 0.001, 10},
+                                         {"", 0.001, 20}};
   // results[setting][gait][seed]: seed 0 is the nominal trial (no noise).
   const int per_gait = seeds + 1;
   std::vector<std::vector<std::vector<sim::TrialResult>>> res(
-      settings.size() + 1, std::vector<std::vector<sim::TrialResult>>(gaits.size(), std::vector<sim::TrialResult>(per_gait)));
+      settings.size() + 1, std::vector<std::vector<sim::TrialResult>>(
+                               gaits.size(), std::vector<sim::TrialResult>(per_gait)));
   std::vector<std::function<void()>> jobs;
   for (std::size_t s = 0; s <= settings.size(); ++s) {
     const Setting& st = s == 0 ? reference : settings[s - 1];
@@ -171,28 +182,35 @@ void AccuracySection(const std::vector<std::string>& gaits, int seeds, double no
 
   auto mean_distance = [&](std::size_t s, std::size_t gi) {
     double d = 0.0;
-    for (int k = 1; k < per_gait; ++k) d += res[s][gi][static_cast<std::size_t>(k)].indicators.distance_m;
+    for (int k = 1; k < per_gait; ++k)
+      d += res[s][gi][static_cast<std::size_t>(k)].indicators.distance_m;
     return d / seeds;
   };
   auto falls = [&](std::size_t s, std::size_t gi) {
     int n = 0;
-    for (int k = 1; k < per_gait; ++k) n += res[s][gi][static_cast<std::size_t>(k)].indicators.fell ? 1 : 0;
+    for (int k = 1; k < per_gait; ++k)
+      n += res[s][gi][static_cast<std::size_t>(k)].indicators.fell ? 1 : 0;
     return n;
   };
   std::cout << "### Ours against the reference (0.5 ms step, 50 solver iterations)\n\n"
             << "Distance of the nominal trial, and the mean distance and falls over " << seeds
             << " start postures with uniform noise of ±" << Fixed(noise_deg, 1)
-            << "° on every joint (seeds 1001–" << 1000 + seeds << "), at the default setting and at the reference.\n\n"
-            << "| gait | default: nominal | reference: nominal | default: mean (falls) | reference: mean (falls) | **mean: default / reference** |\n"
+            << "° on every joint (seeds 1001–" << 1000 + seeds
+            << "), at the default setting and at the reference.\n\n"
+            << "| gait | default: nominal | reference: nominal | default: mean (falls) | "
+               "reference: mean (falls) | **mean: default / reference** |\n"
             << "|---|---|---|---|---|---|\n";
   for (std::size_t gi = 0; gi < gaits.size(); ++gi) {
     const auto& d = res[1][gi][0].indicators;
     const auto& r = res[0][gi][0].indicators;
-    auto cell = [](const sim::Indicators& i) { return Fixed(i.distance_m, 3) + (i.fell ? " m, fell" : " m"); };
+    auto cell = [](const sim::Indicators& i) {
+      return Fixed(i.distance_m, 3) + (i.fell ? " m, fell" : " m");
+    };
     const double md = mean_distance(1, gi), mr = mean_distance(0, gi);
-    std::cout << "| " << gaits[gi] << " | " << cell(d) << " | " << cell(r) << " | " << Fixed(md, 3) << " m ("
-              << falls(1, gi) << ") | " << Fixed(mr, 3) << " m (" << falls(0, gi) << ") | **"
-              << (std::fabs(mr) > 0.05 ? Fixed(md / mr, 3) : std::string("—")) << "** |\n";
+    std::cout << "| " << gaits[gi] << " | " << cell(d) << " | " << cell(r) << " | " << Fixed(md, 3)
+              << " m (" << falls(1, gi) << ") | " << Fixed(mr, 3) << " m (" << falls(0, gi)
+              << ") | **" << (std::fabs(mr) > 0.05 ? Fixed(md / mr, 3) : std::string("—"))
+              << "** |\n";
   }
 
   // Speed of each setting against MuJoCo's default trial, interleaved, on the first gait.
@@ -201,29 +219,41 @@ void AccuracySection(const std::vector<std::string>& gaits, int seeds, double no
   std::vector<double> mj;
   for (int r = 0; r < rounds; ++r) {
     for (std::size_t s = 0; s < settings.size(); ++s)
-      sps[s].push_back(TimeTrial(g, Options(settings[s].step_s, settings[s].iterations)).steps_per_s);
+      sps[s].push_back(
+          TimeTrial(g, Options(settings[s].step_s, settings[s].iterations)).steps_per_s);
     mj.push_back(TimeTrial(g, Options(0.002, 10, sim::EngineKind::kMujoco)).steps_per_s);
   }
   std::cout << "\n### Step and solver settings\n\n"
-            << "Each setting's mean distance over the noisy starts against the reference's, as above; its speed on `"
-            << gaits.front() << "` against MuJoCo's default trial in the same rounds. Simulated seconds per wall second "
-            << "count the step length; MuJoCo's are at 2 ms.\n\n"
-            << "| step | solver iterations | worst \\|mean − reference\\| / reference | fall counts as the reference's | steps/s | steps/s vs MuJoCo | simulated s per s vs MuJoCo |\n"
-            << "|---|---|---|---|---|---|---|\n";
+            << "Each setting's mean distance over the noisy starts over the reference's, per gait; "
+               "the worst gap over "
+            << "the gaits that never fall at the reference; its speed on `" << gaits.front()
+            << "` against MuJoCo's default trial in the same rounds. Simulated seconds per wall "
+               "second count the "
+            << "step length; MuJoCo's are at 2 ms.\n\n| step | iterations |";
+  for (const auto& name : gaits) std::cout << " " << name << " |";
+  std::cout
+      << " worst gap | steps/s | steps/s vs MuJoCo | simulated s per s vs MuJoCo |\n|---|---|";
+  for (std::size_t gi = 0; gi < gaits.size(); ++gi) std::cout << "---|";
+  std::cout << "---|---|---|---|\n";
   const double mjm = Median(mj);
   for (std::size_t s = 0; s < settings.size(); ++s) {
     double worst = 0.0;
-    bool same_falls = true;
+    std::cout << "| " << Fixed(settings[s].step_s * 1000.0, 1) << " ms"
+              << (s == 0 ? " (default)" : "") << " | " << settings[s].iterations << " |";
     for (std::size_t gi = 0; gi < gaits.size(); ++gi) {
       const double mr = mean_distance(0, gi);
-      if (std::fabs(mr) > 0.05) worst = std::max(worst, std::fabs(mean_distance(s + 1, gi) - mr) / std::fabs(mr));
-      same_falls = same_falls && falls(s + 1, gi) == falls(0, gi);
+      if (std::fabs(mr) <= 0.05) {
+        std::cout << " — |";
+        continue;
+      }
+      const double ratio = mean_distance(s + 1, gi) / mr;
+      std::cout << " " << Fixed(ratio, 3)
+                << (falls(s + 1, gi) != falls(0, gi) ? " (falls differ)" : "") << " |";
+      if (falls(0, gi) == 0) worst = std::max(worst, std::fabs(ratio - 1.0));
     }
     const double v = Median(sps[s]);
-    std::cout << "| " << Fixed(settings[s].step_s * 1000.0, 1) << " ms" << (s == 0 ? " (default)" : "") << " | "
-              << settings[s].iterations << " | " << Fixed(100.0 * worst, 1) << " % | " << (same_falls ? "yes" : "no")
-              << " | " << Kilo(v) << " | " << Fixed(v / mjm, 2) << " | " << Fixed(v * settings[s].step_s / (mjm * 0.002), 2)
-              << " |\n";
+    std::cout << " " << Fixed(100.0 * worst, 1) << " % | " << Kilo(v) << " | " << Fixed(v / mjm, 2)
+              << " | " << Fixed(v * settings[s].step_s / (mjm * 0.002), 2) << " |\n";
   }
   std::cout << "\nMuJoCo's default trial in these rounds: " << Kilo(mjm) << " steps/s.\n\n";
 }
@@ -234,12 +264,14 @@ double ControllerOnly(const gait::Genome& g, const sim::TrialOptions& o) {
   const double t0 = Now();
   auto world = sim::MakeEngine(o.engine, Nao(), o.physics, o.servo);
   world->Place(gait::NeutralPosture());
-  const auto per_tick = static_cast<long long>(std::llround(1.0 / (o.servo.control_rate_hz * o.physics.time_step_s)));
+  const auto per_tick =
+      static_cast<long long>(std::llround(1.0 / (o.servo.control_rate_hz * o.physics.time_step_s)));
   const auto settle = static_cast<long long>(std::llround(o.settle_s / o.physics.time_step_s));
   for (long long i = 0; i < settle; ++i) world->Step();
   const auto ticks = static_cast<long long>(std::llround(o.duration_s * o.servo.control_rate_hz));
   for (long long k = 0; k < ticks; ++k) {
-    world->SetTargets(gait::BlendedTargets(pattern, static_cast<double>(k) / o.servo.control_rate_hz, o.blend_s));
+    world->SetTargets(
+        gait::BlendedTargets(pattern, static_cast<double>(k) / o.servo.control_rate_hz, o.blend_s));
     for (long long i = 0; i < per_tick; ++i) world->Step();
   }
   return static_cast<double>(settle + ticks * per_tick) / (Now() - t0);
@@ -266,14 +298,17 @@ void OverheadSection(const std::string& gait_name, int rounds) {
   }
   const double b = Median(bare);
   std::cout << "### The trial's own cost\n\n"
-            << "`" << gait_name << "` at the default setting, " << rounds << " interleaved rounds, medians. The reference "
-            << "steps the same world with the same target schedule and nothing else (no indicators, fall check, sole "
+            << "`" << gait_name << "` at the default setting, " << rounds
+            << " interleaved rounds, medians. The reference "
+            << "steps the same world with the same target schedule and nothing else (no "
+               "indicators, fall check, sole "
             << "sampling, energy or recording).\n\n"
             << "| run | steps/s | cost per step vs the controller alone |\n|---|---|---|\n"
             << "| the controller alone (reference) | " << Kilo(b) << " | — |\n";
   auto row = [&](const std::string& label, const std::vector<double>& v) {
-    std::cout << "| " << label << " | " << Kilo(Median(v)) << " | **" << (b / Median(v) - 1.0 >= 0 ? "+" : "")
-              << Fixed(100.0 * (b / Median(v) - 1.0), 1) << " %** |\n";
+    std::cout << "| " << label << " | " << Kilo(Median(v)) << " | **"
+              << (b / Median(v) - 1.0 >= 0 ? "+" : "") << Fixed(100.0 * (b / Median(v) - 1.0), 1)
+              << " %** |\n";
   };
   row("default trial (indicators, fall check, soles, energy)", trial);
   row("default trial, recording the trajectory at 50 Hz", rec);
@@ -292,16 +327,22 @@ std::vector<std::string> Split(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"speed_bench: trial speed against MuJoCo, accuracy against a 0.5 ms reference, the trial's own cost"};
+  CLI::App app{
+      "speed_bench: trial speed against MuJoCo, accuracy against a 0.5 ms reference, the trial's "
+      "own cost"};
   int rounds = 5, seeds = 4, threads = 2;
   double noise_deg = 0.2;
   std::string gaits = "walking,robust,transfer,transfer-fast";
-  std::string accuracy_gaits = "walking,robust,transfer,transfer-fast,cmaes-stepping,fast-shuffle,standing";
+  std::string accuracy_gaits =
+      "walking,robust,transfer,transfer-fast,cmaes-stepping,fast-shuffle,standing";
   std::string sections = "speed,accuracy,overhead";
   app.add_option("--rounds", rounds, "interleaved timing rounds")->check(CLI::Range(1, 100));
-  app.add_option("--seeds", seeds, "noisy start postures per gait and setting")->check(CLI::Range(1, 100));
-  app.add_option("--noise-deg", noise_deg, "start posture noise (deg)")->check(CLI::Range(0.0, 5.0));
-  app.add_option("--threads", threads, "threads for the accuracy trials (not timed)")->check(CLI::Range(1, 64));
+  app.add_option("--seeds", seeds, "noisy start postures per gait and setting")
+      ->check(CLI::Range(1, 100));
+  app.add_option("--noise-deg", noise_deg, "start posture noise (deg)")
+      ->check(CLI::Range(0.0, 5.0));
+  app.add_option("--threads", threads, "threads for the accuracy trials (not timed)")
+      ->check(CLI::Range(1, 64));
   app.add_option("--gaits", gaits, "committed gaits timed against MuJoCo");
   app.add_option("--accuracy-gaits", accuracy_gaits, "committed gaits compared with the reference");
   app.add_option("--sections", sections, "speed, accuracy, overhead");

@@ -3,14 +3,16 @@
 //     in-process runner on N threads and by the evolution service with N simulator processes
 //     of one thread each, N = 1 and 2; the ratio is the distributed system's efficiency;
 //  2. dispatch overhead per evaluation: the same comparison with 10 ms trials;
-//  3. gateway latency (p50/p99) of GET endpoints on a database of 100k evaluations.
-//   system_bench [--evaluations 200] [--gateway-rows 100000] [--requests 500]
+//  3. gateway latency (p50/p99) of GET endpoints on a database of 100k evaluations;
+//  4. (--ga-generations G) the scaling from one core to two of a full GA experiment (the demo's
+//     population of 20 from the standing stance, 10 s trials), in-process and through DDS.
+//   system_bench [--evaluations 200] [--gateway-rows 100000] [--requests 500] [--ga-generations 0]
+#include <sqlite3.h>
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <sqlite3.h>
 
 #include "../tests/services/service_process.h"
 #include "evogait/experiment/runner.h"
@@ -23,7 +25,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 experiment::ExperimentConfig Config(int evaluations, double duration_s) {
   experiment::ExperimentConfig c;
@@ -39,7 +43,8 @@ experiment::ExperimentConfig Config(int evaluations, double duration_s) {
 
 std::int64_t Submit(const std::string& db, const experiment::ExperimentConfig& c) {
   auto s = store::Store::Open(db);
-  return s->CreateExperiment(c.name, c.algorithm, experiment::ToJson(c).dump(), 99, experiment::PlannedEvaluations(c));
+  return s->CreateExperiment(c.name, c.algorithm, experiment::ToJson(c).dump(), 99,
+                             experiment::PlannedEvaluations(c));
 }
 
 // Evaluations per second from the first to the last stored evaluation, the same measure for
@@ -52,7 +57,8 @@ double StoredRate(const std::string& db, std::int64_t id) {
   auto ts = [](const std::string& t) {
     std::tm tm{};
     double sec = 0;
-    sscanf(t.c_str(), "%d-%d-%dT%d:%d:%lfZ", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour, &tm.tm_min, &sec);
+    sscanf(t.c_str(), "%d-%d-%dT%d:%d:%lfZ", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour,
+           &tm.tm_min, &sec);
     return tm.tm_mday * 86400.0 + tm.tm_hour * 3600.0 + tm.tm_min * 60.0 + sec;
   };
   const double span = ts(rows.back().created_at) - ts(rows.front().created_at);
@@ -60,33 +66,54 @@ double StoredRate(const std::string& db, std::int64_t id) {
 }
 
 double LocalRate(const fs::path& dir, const experiment::ExperimentConfig& c, int threads) {
-  const std::string db = (dir / ("local-" + std::to_string(threads) + "-" + std::to_string(c.trial.duration_s) + ".sqlite")).string();
+  const std::string db = (dir / ("local-" + std::to_string(threads) + "-" +
+                                 std::to_string(c.trial.duration_s) + ".sqlite"))
+                             .string();
   const auto id = Submit(db, c);
   auto s = store::Store::Open(db);
-  experiment::LocalEvaluator ev(sim::SimModel::LoadFile(sim::SimModel::DefaultUrdfPath()), threads, "local");
+  experiment::LocalEvaluator ev(sim::SimModel::LoadFile(sim::SimModel::DefaultUrdfPath()), threads,
+                                "local");
   experiment::RunExperiment(*s, id, ev);
   return StoredRate(db, id);
 }
 
 double DistributedRate(const fs::path& dir, const experiment::ExperimentConfig& c, int workers) {
-  const std::string db = (dir / ("dist-" + std::to_string(workers) + "-" + std::to_string(c.trial.duration_s) + ".sqlite")).string();
+  const std::string db = (dir / ("dist-" + std::to_string(workers) + "-" +
+                                 std::to_string(c.trial.duration_s) + ".sqlite"))
+                             .string();
   store::Store::Open(db);
   std::vector<std::unique_ptr<ServiceProcess>> sims;
   for (int i = 0; i < workers; ++i)
-    sims.push_back(std::make_unique<ServiceProcess>("evogait-simulator", std::vector<std::string>{"--threads", "1", "--id", "bench-" + std::to_string(i)},
-                                                    (dir / "sim.log").string()));
-  ServiceProcess evolution("evogait-evolution", {"--db", db, "--poll", "0.05"}, (dir / "evolution.log").string());
+    sims.push_back(std::make_unique<ServiceProcess>(
+        "evogait-simulator",
+        std::vector<std::string>{"--threads", "1", "--id", "bench-" + std::to_string(i)},
+        (dir / "sim.log").string()));
+  ServiceProcess evolution("evogait-evolution", {"--db", db, "--poll", "0.05"},
+                           (dir / "evolution.log").string());
   std::this_thread::sleep_for(std::chrono::seconds(2));  // discovery
   const auto id = Submit(db, c);
   double t0 = 0;
-  WaitFor([&] {
-    auto s = store::Store::Open(db);
-    const auto row = s->GetExperiment(id);
-    if (t0 == 0 && row->status == store::ExperimentStatus::kRunning) t0 = Now();
-    return row->status == store::ExperimentStatus::kCompleted;
-  }, 3600);
+  WaitFor(
+      [&] {
+        auto s = store::Store::Open(db);
+        const auto row = s->GetExperiment(id);
+        if (t0 == 0 && row->status == store::ExperimentStatus::kRunning) t0 = Now();
+        return row->status == store::ExperimentStatus::kCompleted;
+      },
+      3600);
   (void)t0;
   return StoredRate(db, id);
+}
+
+experiment::ExperimentConfig GaConfig(int generations) {
+  experiment::ExperimentConfig c;
+  c.name = "system-bench-ga";
+  c.algorithm = "ga";
+  c.population_size = 20;
+  c.generations = generations;
+  c.seed = 5;
+  c.initial = "stance";
+  return c;
 }
 
 double Quantile(std::vector<double> ms, double q) {
@@ -120,13 +147,22 @@ int main(int argc, char** argv) {
   app.add_option("--evaluations", evaluations);
   app.add_option("--gateway-rows", gateway_rows);
   app.add_option("--requests", requests);
+  int ga_generations = 0;
+  app.add_option("--ga-generations", ga_generations,
+                 "also the GA scaling table, with this many generations");
   bool skip_throughput = false;
-  app.add_flag("--skip-throughput", skip_throughput, "only the gateway latency part");
+  app.add_flag("--skip-throughput", skip_throughput, "no throughput table");
+  bool skip_gateway = false;
+  app.add_flag("--skip-gateway", skip_gateway, "no gateway latency table");
   CLI11_PARSE(app, argc, argv);
-  const fs::path dir = fs::temp_directory_path() / ("evogait-system-bench-" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("evogait-system-bench-" + std::to_string(getpid()));
   fs::create_directories(dir);
 
-  std::printf("| setup | 10 s trials: eval/s | efficiency vs in-process | 10 ms trials: eval/s |\n|---|---|---|---|\n");
+  if (!skip_throughput)
+    std::printf(
+        "| setup | 10 s trials: eval/s | efficiency vs in-process | 10 ms trials: eval/s "
+        "|\n|---|---|---|---|\n");
   for (int n : {1, 2}) {
     if (skip_throughput) break;
     const double local = LocalRate(dir, Config(evaluations, 10.0), n);
@@ -134,11 +170,31 @@ int main(int argc, char** argv) {
     const double local_short = LocalRate(dir, Config(evaluations * 5, 0.01), n);
     const double dist_short = DistributedRate(dir, Config(evaluations * 5, 0.01), n);
     std::printf("| in-process, %d thread(s) | %.2f | 100 %% | %.1f |\n", n, local, local_short);
-    std::printf("| evolution service + %d simulator process(es) | %.2f | %.1f %% | %.1f |\n", n, dist, 100.0 * dist / local, dist_short);
-    std::printf("| dispatch overhead per evaluation, %d worker(s) | | | %.2f ms |\n", n, 1000.0 * (1.0 / dist_short - 1.0 / local_short));
+    std::printf("| evolution service + %d simulator process(es) | %.2f | %.1f %% | %.1f |\n", n,
+                dist, 100.0 * dist / local, dist_short);
+    std::printf("| dispatch overhead per evaluation, %d worker(s) | | | %.2f ms |\n", n,
+                1000.0 * (1.0 / dist_short - 1.0 / local_short));
     std::fflush(stdout);
   }
 
+  if (ga_generations > 0) {
+    const auto c = GaConfig(ga_generations);
+    const double l1 = LocalRate(dir, c, 1), l2 = LocalRate(dir, c, 2);
+    const double d1 = DistributedRate(dir, c, 1), d2 = DistributedRate(dir, c, 2);
+    std::printf(
+        "\n| GA, population 20, %d generations, 10 s trials | 1 core: eval/s | 2 cores: eval/s | "
+        "**2 / 1** |\n|---|---|---|---|\n",
+        ga_generations);
+    std::printf("| in-process (threads) | %.2f | %.2f | **%.2f** |\n", l1, l2, l2 / l1);
+    std::printf("| evolution service + simulator processes | %.2f | %.2f | **%.2f** |\n", d1, d2,
+                d2 / d1);
+    std::fflush(stdout);
+  }
+
+  if (skip_gateway) {
+    if (!std::getenv("EVOGAIT_BENCH_KEEP")) fs::remove_all(dir);
+    return 0;
+  }
   // Gateway latency on a large database.
   const std::string db = (dir / "gateway.sqlite").string();
   {
@@ -151,51 +207,76 @@ int main(int argc, char** argv) {
     sqlite3_open(db.c_str(), &h);
     sqlite3_exec(h, "BEGIN", nullptr, nullptr, nullptr);
     for (int i = 0; i < gateway_rows; ++i) {
-      const std::string sql = "INSERT INTO evaluations (experiment_id, generation, individual, frequency_hz, hip_pitch_amplitude_deg, hip_pitch_offset_deg, knee_pitch_amplitude_deg, knee_pitch_phase_rad, knee_pitch_offset_deg, ankle_pitch_amplitude_deg, ankle_pitch_phase_rad, ankle_pitch_offset_deg, swing_amplitude, distance_m, speed_mps, lateral_deviation_m, accumulated_deviation_m, fell, fall_time_s, gait_time_s, max_tilt_deg, min_torso_height_m, fitness, sim_time_s, wall_time_s, worker) VALUES (" +
-                              std::to_string(id) + "," + std::to_string(i / 100) + "," + std::to_string(i % 100) +
-                              ",1,10,-20,10,0,40,5,0,-20,30," + std::to_string((i * 7919) % 1000 / 1000.0) + ",0.1,0.01,0.01," + std::to_string(i % 3 == 0) +
-                              ",-1,10,5,0.3," + std::to_string((i * 104729) % 10007 / 10007.0) + ",11,0.3,'bench')";
+      const std::string sql =
+          "INSERT INTO evaluations (experiment_id, generation, individual, frequency_hz, "
+          "hip_pitch_amplitude_deg, hip_pitch_offset_deg, knee_pitch_amplitude_deg, "
+          "knee_pitch_phase_rad, knee_pitch_offset_deg, ankle_pitch_amplitude_deg, "
+          "ankle_pitch_phase_rad, ankle_pitch_offset_deg, swing_amplitude, distance_m, speed_mps, "
+          "lateral_deviation_m, accumulated_deviation_m, fell, fall_time_s, gait_time_s, "
+          "max_tilt_deg, min_torso_height_m, fitness, sim_time_s, wall_time_s, worker) VALUES (" +
+          std::to_string(id) + "," + std::to_string(i / 100) + "," + std::to_string(i % 100) +
+          ",1,10,-20,10,0,40,5,0,-20,30," + std::to_string((i * 7919) % 1000 / 1000.0) +
+          ",0.1,0.01,0.01," + std::to_string(i % 3 == 0) + ",-1,10,5,0.3," +
+          std::to_string((i * 104729) % 10007 / 10007.0) + ",11,0.3,'bench')";
       sqlite3_exec(h, sql.c_str(), nullptr, nullptr, nullptr);
     }
     for (int g = 0; g < gateway_rows / 100; ++g)
-      sqlite3_exec(h, ("INSERT INTO generations VALUES (" + std::to_string(id) + "," + std::to_string(g) + ",0.9,0.5,0.1,0.2,100,'2026-01-01')").c_str(), nullptr, nullptr, nullptr);
+      sqlite3_exec(h,
+                   ("INSERT INTO generations VALUES (" + std::to_string(id) + "," +
+                    std::to_string(g) + ",0.9,0.5,0.1,0.2,100,'2026-01-01')")
+                       .c_str(),
+                   nullptr, nullptr, nullptr);
     // Running, so that GET /experiments/1 computes the recent rate and the ETA: the heavy path.
-    sqlite3_exec(h, "UPDATE experiments SET status = 'running', started_at = '2026-01-01T00:00:00Z'", nullptr, nullptr, nullptr);
+    sqlite3_exec(h,
+                 "UPDATE experiments SET status = 'running', started_at = '2026-01-01T00:00:00Z'",
+                 nullptr, nullptr, nullptr);
     sqlite3_exec(h, "COMMIT", nullptr, nullptr, nullptr);
     sqlite3_close(h);
   }
-  ServiceProcess gateway("evogait-gateway", {"--db", db, "--port", "18777"}, (dir / "gateway.log").string());
+  ServiceProcess gateway("evogait-gateway", {"--db", db, "--port", "18777"},
+                         (dir / "gateway.log").string());
   httplib::Client cli("127.0.0.1", 18777);
   if (!WaitFor([&] { return static_cast<bool>(cli.Get("/api/v1/healthz")); }, 30)) {
-    std::fprintf(stderr, "the gateway did not start; see %s\n", (dir / "gateway.log").string().c_str());
+    std::fprintf(stderr, "the gateway did not start; see %s\n",
+                 (dir / "gateway.log").string().c_str());
     return 1;
   }
   // Each route beside the SQL it runs, timed directly on one connection in the same run: the
   // gap is the gateway's own cost (HTTP, JSON, the connection pool).
-  const std::string ev_cols =
-      "SELECT * FROM evaluations WHERE experiment_id = 1";
+  const std::string ev_cols = "SELECT * FROM evaluations WHERE experiment_id = 1";
   struct Route {
     std::string path, sql;
   };
   const std::vector<Route> routes = {
       {"/api/v1/experiments/1",
        "SELECT * FROM experiments WHERE id = 1; "
-       "WITH recent AS (SELECT julianday(created_at) * 86400.0 AS t FROM evaluations WHERE experiment_id = 1 "
-       "ORDER BY id DESC LIMIT 2000) SELECT COUNT(*), MIN(t), MAX(t) FROM recent WHERE t >= (SELECT MAX(t) FROM recent) - 60"},
-      {"/api/v1/experiments", "SELECT * FROM experiments ORDER BY id DESC LIMIT 50; SELECT COUNT(*) FROM experiments"},
-      {"/api/v1/experiments/1/best", "SELECT * FROM experiments WHERE id = 1; " + ev_cols + " ORDER BY fitness DESC, id ASC LIMIT 1"},
+       "WITH recent AS (SELECT julianday(created_at) * 86400.0 AS t FROM evaluations WHERE "
+       "experiment_id = 1 "
+       "ORDER BY id DESC LIMIT 2000) SELECT COUNT(*), MIN(t), MAX(t) FROM recent WHERE t >= "
+       "(SELECT MAX(t) FROM recent) - 60"},
+      {"/api/v1/experiments",
+       "SELECT * FROM experiments ORDER BY id DESC LIMIT 50; SELECT COUNT(*) FROM experiments"},
+      {"/api/v1/experiments/1/best", "SELECT * FROM experiments WHERE id = 1; " + ev_cols +
+                                         " ORDER BY fitness DESC, id ASC LIMIT 1"},
       {"/api/v1/experiments/1/evaluations?sort=fitness&order=desc&limit=100",
-       "SELECT * FROM experiments WHERE id = 1; " + ev_cols + " ORDER BY fitness DESC, id ASC LIMIT 100"},
+       "SELECT * FROM experiments WHERE id = 1; " + ev_cols +
+           " ORDER BY fitness DESC, id ASC LIMIT 100"},
       {"/api/v1/experiments/1/evaluations?generation=500&limit=100",
-       "SELECT * FROM experiments WHERE id = 1; SELECT COUNT(*) FROM evaluations WHERE experiment_id = 1 AND generation = 500; " +
+       "SELECT * FROM experiments WHERE id = 1; SELECT COUNT(*) FROM evaluations WHERE "
+       "experiment_id = 1 AND generation = 500; " +
            ev_cols + " AND generation = 500 ORDER BY id ASC LIMIT 100"},
-      {"/api/v1/experiments/1/generations", "SELECT * FROM experiments WHERE id = 1; SELECT * FROM generations WHERE experiment_id = 1 ORDER BY generation"},
+      {"/api/v1/experiments/1/generations",
+       "SELECT * FROM experiments WHERE id = 1; SELECT * FROM generations WHERE experiment_id = 1 "
+       "ORDER BY generation"},
       {"/api/v1/workers", ""},
       {"/api/v1/healthz", "PRAGMA user_version"},
   };
   sqlite3* h = nullptr;
   sqlite3_open(db.c_str(), &h);
-  std::printf("\n| GET (%d evaluations) | p50 ms | p99 ms | its SQL alone: p50 ms | p99 ms |\n|---|---|---|---|---|\n", gateway_rows);
+  std::printf(
+      "\n| GET (%d evaluations) | p50 ms | p99 ms | its SQL alone: p50 ms | p99 ms "
+      "|\n|---|---|---|---|---|\n",
+      gateway_rows);
   for (const auto& route : routes) {
     std::vector<double> http_ms, sql_ms;
     for (int i = 0; i < requests; ++i) {
@@ -206,13 +287,16 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s: %d\n", route.path.c_str(), r ? r->status : -1);
         break;
       }
-      if (!route.sql.empty()) sql_ms.push_back(TimeSql(h, route.sql));  // interleaved with the HTTP requests
+      if (!route.sql.empty())
+        sql_ms.push_back(TimeSql(h, route.sql));  // interleaved with the HTTP requests
     }
     if (sql_ms.empty())
-      std::printf("| `%s` | %.2f | %.2f | – | – |\n", route.path.c_str() + 7, Quantile(http_ms, 0.5), Quantile(http_ms, 0.99));
+      std::printf("| `%s` | %.2f | %.2f | – | – |\n", route.path.c_str() + 7,
+                  Quantile(http_ms, 0.5), Quantile(http_ms, 0.99));
     else
-      std::printf("| `%s` | %.2f | %.2f | %.2f | %.2f |\n", route.path.c_str() + 7, Quantile(http_ms, 0.5),
-                  Quantile(http_ms, 0.99), Quantile(sql_ms, 0.5), Quantile(sql_ms, 0.99));
+      std::printf("| `%s` | %.2f | %.2f | %.2f | %.2f |\n", route.path.c_str() + 7,
+                  Quantile(http_ms, 0.5), Quantile(http_ms, 0.99), Quantile(sql_ms, 0.5),
+                  Quantile(sql_ms, 0.99));
     std::fflush(stdout);
   }
   sqlite3_close(h);

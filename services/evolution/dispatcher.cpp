@@ -60,7 +60,8 @@ void Dispatcher::Enqueue(const TaskKey& task) {
 
 void Dispatcher::DropExperiment(std::int64_t experiment_id) {
   queues_.erase(experiment_id);
-  for (auto it = open_.begin(); it != open_.end();) it = it->experiment_id == experiment_id ? open_.erase(it) : std::next(it);
+  for (auto it = open_.begin(); it != open_.end();)
+    it = it->experiment_id == experiment_id ? open_.erase(it) : std::next(it);
   for (auto it = in_flight_.begin(); it != in_flight_.end();) {
     if (it->second.task.experiment_id == experiment_id) {
       auto w = workers_.find(it->second.worker_id);
@@ -72,31 +73,55 @@ void Dispatcher::DropExperiment(std::int64_t experiment_id) {
   }
 }
 
+std::optional<TaskKey> Dispatcher::NextTask() {
+  for (;;) {
+    // Next experiment with queued work, round robin from the cursor.
+    auto q = queues_.lower_bound(next_experiment_);
+    std::size_t tried = 0;
+    while (tried < queues_.size() && (q == queues_.end() || q->second.empty())) {
+      if (q == queues_.end())
+        q = queues_.begin();
+      else
+        ++q;
+      ++tried;
+    }
+    if (q == queues_.end() || q->second.empty()) return std::nullopt;
+    const TaskKey t = q->second.front();
+    q->second.pop_front();
+    next_experiment_ = q->first + 1;
+    if (open_.count(t)) return t;
+  }
+}
+
+// Two passes: the first fills every worker's running slots (its capacity), the second its
+// prefetch slots. Each pass gives one trial per worker per round, starting after the worker that
+// got the last one, so that when there are fewer trials than slots (a generation smaller than
+// the farm) they spread over every worker instead of filling the first ones in id order.
 std::vector<Assignment> Dispatcher::Assign(double now_s) {
   std::vector<Assignment> out;
-  for (auto& [id, w] : workers_) {
-    while (static_cast<int>(w.requests.size()) < w.capacity + options_.prefetch) {
-      // Next experiment with queued work, round robin from the cursor.
-      auto q = queues_.lower_bound(next_experiment_);
-      std::size_t tried = 0;
-      while (tried < queues_.size() && (q == queues_.end() || q->second.empty())) {
-        if (q == queues_.end()) q = queues_.begin();
-        else ++q;
-        ++tried;
+  for (int pass = 0; pass < 2; ++pass) {
+    bool assigned = true;
+    while (assigned) {
+      assigned = false;
+      auto it = workers_.upper_bound(next_worker_);
+      for (std::size_t n = 0; n < workers_.size(); ++n, ++it) {
+        if (it == workers_.end()) it = workers_.begin();
+        Worker& w = it->second;
+        const int slots = w.capacity + (pass == 1 ? options_.prefetch : 0);
+        if (static_cast<int>(w.requests.size()) >= slots) continue;
+        const std::optional<TaskKey> t = NextTask();
+        if (!t) return out;
+        Assignment a;
+        a.request_id = std::to_string(t->experiment_id) + "-" + std::to_string(t->generation) +
+                       "-" + std::to_string(t->individual) + "-" + std::to_string(next_request_++);
+        a.worker_id = it->first;
+        a.task = *t;
+        w.requests.insert(a.request_id);
+        in_flight_[a.request_id] = {*t, it->first, now_s};
+        out.push_back(a);
+        next_worker_ = it->first;
+        assigned = true;
       }
-      if (q == queues_.end() || q->second.empty()) return out;
-      const TaskKey t = q->second.front();
-      q->second.pop_front();
-      next_experiment_ = q->first + 1;
-      if (!open_.count(t)) continue;
-      Assignment a;
-      a.request_id = std::to_string(t.experiment_id) + "-" + std::to_string(t.generation) + "-" +
-                     std::to_string(t.individual) + "-" + std::to_string(next_request_++);
-      a.worker_id = id;
-      a.task = t;
-      w.requests.insert(a.request_id);
-      in_flight_[a.request_id] = {t, id, now_s};
-      out.push_back(a);
     }
   }
   return out;
@@ -116,7 +141,8 @@ std::optional<TaskKey> Dispatcher::Complete(const std::string& request_id) {
     long long e = 0;
     int g = 0, i = 0;
     unsigned long long n = 0;
-    if (std::sscanf(request_id.c_str(), "%lld-%d-%d-%llu", &e, &g, &i, &n) != 4) return std::nullopt;
+    if (std::sscanf(request_id.c_str(), "%lld-%d-%d-%llu", &e, &g, &i, &n) != 4)
+      return std::nullopt;
     task = TaskKey{e, g, i};
   }
   if (!open_.erase(*task)) return std::nullopt;  // already completed or dropped
@@ -131,13 +157,15 @@ std::optional<TaskKey> Dispatcher::Complete(const std::string& request_id) {
     }
   }
   auto q = queues_.find(task->experiment_id);
-  if (q != queues_.end()) q->second.erase(std::remove(q->second.begin(), q->second.end(), *task), q->second.end());
+  if (q != queues_.end())
+    q->second.erase(std::remove(q->second.begin(), q->second.end(), *task), q->second.end());
   return task;
 }
 
 std::vector<Dispatcher::WorkerView> Dispatcher::Workers() const {
   std::vector<WorkerView> v;
-  for (const auto& [id, w] : workers_) v.push_back({id, w.capacity, static_cast<int>(w.requests.size()), w.last_seen_s});
+  for (const auto& [id, w] : workers_)
+    v.push_back({id, w.capacity, static_cast<int>(w.requests.size()), w.last_seen_s});
   return v;
 }
 

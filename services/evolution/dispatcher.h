@@ -4,7 +4,9 @@
 // - Workers are known from their status heartbeats. A worker silent for longer than
 //   `worker_timeout_s` is dead: its trials in flight go back to the front of their queues.
 // - Each live worker is kept full: up to capacity + prefetch trials in flight, so a new trial is
-//   already waiting when one finishes.
+//   already waiting when one finishes. Running slots are filled on every worker before any
+//   prefetch slot, one trial per worker in turn, so a generation smaller than the farm still
+//   reaches every worker.
 // - Experiments share the workers fairly: assignments take one trial from each experiment with
 //   work in turn (round robin).
 // - Every attempt has its own request id. The first result for a task completes it; results for
@@ -78,11 +80,13 @@ class Dispatcher {
     double sent_s;
   };
   void Requeue(const TaskKey& t);
+  std::optional<TaskKey> NextTask();  // the next open queued trial, experiments in turn
 
   DispatcherOptions options_;
   std::map<std::string, Worker> workers_;
   std::map<std::int64_t, std::deque<TaskKey>> queues_;  // per experiment
-  std::int64_t next_experiment_ = 0;                    // round-robin cursor
+  std::int64_t next_experiment_ = 0;                    // round-robin cursor over experiments
+  std::string next_worker_;                             // the worker that got the last trial
   std::map<std::string, Flight> in_flight_;             // by request id
   std::set<TaskKey> open_;                              // queued or in flight, not completed
   std::uint64_t next_request_ = 0;

@@ -44,8 +44,8 @@ msg::ExperimentStatus ToMsg(store::ExperimentStatus s) {
 
 struct EvolutionApp::Dds {
   dds::Participant participant{"evogait-evolution"};
-  dds::Writer<msg::EvaluationRequest, msg::EvaluationRequestPubSubType> requests{participant, dds::topics::kEvaluationRequest,
-                                                                               dds::QosClass::kReliable};
+  dds::Writer<msg::EvaluationRequest, msg::EvaluationRequestPubSubType> requests{
+      participant, dds::topics::kEvaluationRequest, dds::QosClass::kReliable};
   dds::Writer<msg::ExperimentProgress, msg::ExperimentProgressPubSubType> progress{
       participant, dds::topics::kExperimentProgress, dds::QosClass::kState};
   std::unique_ptr<dds::Reader<msg::EvaluationResult, msg::EvaluationResultPubSubType>> results;
@@ -70,7 +70,8 @@ class EvolutionApp::RemoteEvaluator : public experiment::Evaluator {
  public:
   RemoteEvaluator(EvolutionApp& app, std::shared_ptr<Run_> run) : app_(app), run_(std::move(run)) {}
   void Evaluate(const std::vector<experiment::EvaluationJob>& jobs,
-                const std::function<void(std::size_t, const experiment::EvaluationOutcome&)>& on_done) override {
+                const std::function<void(std::size_t, const experiment::EvaluationOutcome&)>&
+                    on_done) override {
     std::map<TaskKey, std::size_t> index;
     {
       std::lock_guard<std::mutex> lock(app_.mutex_);
@@ -93,7 +94,8 @@ class EvolutionApp::RemoteEvaluator : public experiment::Evaluator {
         Arrival a;
         {
           std::unique_lock<std::mutex> lock(run_->mutex);
-          run_->cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return !run_->inbox.empty(); });
+          run_->cv.wait_for(lock, std::chrono::milliseconds(200),
+                            [&] { return !run_->inbox.empty(); });
           if (run_->inbox.empty()) {
             if (app_.stop_ || run_->cancelled) throw Stopped{};
             continue;
@@ -127,12 +129,16 @@ double EvolutionApp::Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-EvolutionApp::EvolutionApp(EvolutionConfig config) : config_(std::move(config)), dispatcher_(config_.dispatcher) {
+EvolutionApp::EvolutionApp(EvolutionConfig config)
+    : config_(std::move(config)), dispatcher_(config_.dispatcher) {
   scan_store_ = store::Store::Open(config_.db_path);  // creates and migrates before anything else
   dds_ = std::make_unique<Dds>();
-  dds_->results = std::make_unique<dds::Reader<msg::EvaluationResult, msg::EvaluationResultPubSubType>>(
-      dds_->participant, dds::topics::kEvaluationResult, dds::QosClass::kReliable,
-      [this](const msg::EvaluationResult& r, const eprosima::fastdds::dds::SampleInfo&) { OnResult(&r); });
+  dds_->results =
+      std::make_unique<dds::Reader<msg::EvaluationResult, msg::EvaluationResultPubSubType>>(
+          dds_->participant, dds::topics::kEvaluationResult, dds::QosClass::kReliable,
+          [this](const msg::EvaluationResult& r, const eprosima::fastdds::dds::SampleInfo&) {
+            OnResult(&r);
+          });
   dds_->status = std::make_unique<dds::Reader<msg::WorkerStatus, msg::WorkerStatusPubSubType>>(
       dds_->participant, dds::topics::kWorkerStatus, dds::QosClass::kState,
       [this](const msg::WorkerStatus& s, const eprosima::fastdds::dds::SampleInfo&) {
@@ -145,16 +151,17 @@ EvolutionApp::EvolutionApp(EvolutionConfig config) : config_(std::move(config)),
         }
         wake_.notify_all();
       });
-  dds_->commands = std::make_unique<dds::Reader<msg::ExperimentCommand, msg::ExperimentCommandPubSubType>>(
-      dds_->participant, dds::topics::kExperimentCommand, dds::QosClass::kCommand,
-      [this](const msg::ExperimentCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (c.command() == msg::COMMAND_CANCELLED) {
-          auto it = runs_.find(c.experiment_id());
-          if (it != runs_.end()) it->second->cancelled = true;
-        }
-        wake_.notify_all();
-      });
+  dds_->commands =
+      std::make_unique<dds::Reader<msg::ExperimentCommand, msg::ExperimentCommandPubSubType>>(
+          dds_->participant, dds::topics::kExperimentCommand, dds::QosClass::kCommand,
+          [this](const msg::ExperimentCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (c.command() == msg::COMMAND_CANCELLED) {
+              auto it = runs_.find(c.experiment_id());
+              if (it != runs_.end()) it->second->cancelled = true;
+            }
+            wake_.notify_all();
+          });
 }
 
 EvolutionApp::~EvolutionApp() {
@@ -270,7 +277,8 @@ void EvolutionApp::StartExperiment(std::int64_t id) {
       spdlog::error("experiment {} failed: {}", run->id, e.what());
       try {
         auto store = store::Store::Open(config_.db_path);
-        store->Transition(run->id, {store::ExperimentStatus::kQueued, store::ExperimentStatus::kRunning},
+        store->Transition(run->id,
+                          {store::ExperimentStatus::kQueued, store::ExperimentStatus::kRunning},
                           store::ExperimentStatus::kFailed, e.what());
       } catch (const std::exception& e2) {
         spdlog::error("experiment {}: could not mark it failed: {}", run->id, e2.what());
@@ -285,7 +293,8 @@ void EvolutionApp::ScanDatabase() {
   std::vector<std::int64_t> ids;
   try {
     if (!scan_store_) scan_store_ = store::Store::Open(config_.db_path);
-    ids = scan_store_->ExperimentsWithStatus({store::ExperimentStatus::kQueued, store::ExperimentStatus::kRunning});
+    ids = scan_store_->ExperimentsWithStatus(
+        {store::ExperimentStatus::kQueued, store::ExperimentStatus::kRunning});
   } catch (const std::exception& e) {
     spdlog::warn("database scan failed: {}", e.what());
     scan_store_.reset();  // reopen on the next scan
@@ -329,14 +338,16 @@ void EvolutionApp::Dispatch() {
     r.genes(dds::ToMsg(job.genome));
     r.trial_options_json(sim::ToJson(job.options).dump());
     r.record(job.record);
-    if (job.robust.conditions > 0 && !job.record) r.robust_options_json(sim::ToJson(job.robust).dump());
+    if (job.robust.conditions > 0 && !job.record)
+      r.robust_options_json(sim::ToJson(job.robust).dump());
     if (!dds_->requests.Write(r)) spdlog::warn("could not send request {}", a.request_id);
   }
 }
 
 void EvolutionApp::Run() {
-  spdlog::info("database {}, {}", config_.db_path,
-               dds_->participant.profiles_loaded() ? "XML QoS profiles" : "built-in QoS (no profile file)");
+  spdlog::info(
+      "database {}, {}", config_.db_path,
+      dds_->participant.profiles_loaded() ? "XML QoS profiles" : "built-in QoS (no profile file)");
   double last_scan = 0;
   while (!stop_) {
     const double now = Now();

@@ -155,4 +155,37 @@ TEST(Dispatcher, EnqueueIsIdempotent) {
   EXPECT_EQ(d.queued(), 1u);
 }
 
+TEST(Dispatcher, WorkerSeenTellsANewWorkerFromAKnownOne) {
+  Dispatcher d(DispatcherOptions{.worker_timeout_s = 3.0});
+  EXPECT_TRUE(d.WorkerSeen("a", 1, 0.0));
+  EXPECT_FALSE(d.WorkerSeen("a", 1, 1.0));  // a heartbeat of a known worker
+  EXPECT_TRUE(d.WorkerSeen("b", 2, 1.0));
+  EXPECT_EQ(d.live_workers(), 2u);
+  d.WorkerSeen("b", 2, 4.5);
+  EXPECT_EQ(d.ExpireWorkers(4.5), std::vector<std::string>{"a"});  // silent for 3.5 s
+  EXPECT_EQ(d.live_workers(), 1u);
+  EXPECT_TRUE(d.WorkerSeen("a", 1, 5.0));  // back after it expired: new again
+}
+
+TEST(Dispatcher, FewerTrialsThanSlotsReachEveryWorker) {
+  // Eight workers with one running and one prefetch slot each, and a generation of eight: one
+  // trial per worker, not two each for the first four.
+  Dispatcher d;
+  for (int i = 0; i < 8; ++i) d.WorkerSeen(std::string("w").append(std::to_string(i)), 1, 0.0);
+  for (int i = 0; i < 8; ++i) d.Enqueue({1, 0, i});
+  const auto a = d.Assign(0.0);
+  ASSERT_EQ(a.size(), 8u);
+  std::map<std::string, int> per_worker;
+  for (const auto& x : a) ++per_worker[x.worker_id];
+  EXPECT_EQ(per_worker.size(), 8u);
+  for (const auto& [w, n] : per_worker) EXPECT_EQ(n, 1) << w;
+  // Three more: they go to the prefetch slots of three workers, one each.
+  for (int i = 8; i < 11; ++i) d.Enqueue({1, 0, i});
+  const auto b = d.Assign(0.0);
+  ASSERT_EQ(b.size(), 3u);
+  std::set<std::string> got;
+  for (const auto& x : b) got.insert(x.worker_id);
+  EXPECT_EQ(got.size(), 3u);
+}
+
 }  // namespace evogait::evolution
