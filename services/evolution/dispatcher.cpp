@@ -96,7 +96,9 @@ std::optional<TaskKey> Dispatcher::NextTask() {
 // Two passes: the first fills every worker's running slots (its capacity), the second its
 // prefetch slots. Each pass gives one trial per worker per round, starting after the worker that
 // got the last one, so that when there are fewer trials than slots (a generation smaller than
-// the farm) they spread over every worker instead of filling the first ones in id order.
+// the farm) they spread over every worker instead of filling the first ones in id order. The
+// second pass stops when no more trials are queued than there are workers: those last trials go
+// to whichever worker frees a running slot first, as in an in-process thread pool.
 std::vector<Assignment> Dispatcher::Assign(double now_s) {
   std::vector<Assignment> out;
   for (int pass = 0; pass < 2; ++pass) {
@@ -109,6 +111,9 @@ std::vector<Assignment> Dispatcher::Assign(double now_s) {
         Worker& w = it->second;
         const int slots = w.capacity + (pass == 1 ? options_.prefetch : 0);
         if (static_cast<int>(w.requests.size()) >= slots) continue;
+        // At a generation's tail (no more queued trials than workers) nothing is prefetched: a
+        // trial bound early to a busy worker would wait there while another worker idles.
+        if (pass == 1 && queued() <= workers_.size()) return out;
         const std::optional<TaskKey> t = NextTask();
         if (!t) return out;
         Assignment a;

@@ -179,13 +179,21 @@ TEST(Dispatcher, FewerTrialsThanSlotsReachEveryWorker) {
   for (const auto& x : a) ++per_worker[x.worker_id];
   EXPECT_EQ(per_worker.size(), 8u);
   for (const auto& [w, n] : per_worker) EXPECT_EQ(n, 1) << w;
-  // Three more: they go to the prefetch slots of three workers, one each.
+  // Three more, fewer than the workers: a generation's tail is not prefetched, so each waits for
+  // the first worker that frees its running slot.
   for (int i = 8; i < 11; ++i) d.Enqueue({1, 0, i});
-  const auto b = d.Assign(0.0);
-  ASSERT_EQ(b.size(), 3u);
+  EXPECT_TRUE(d.Assign(0.0).empty());
+  ASSERT_TRUE(d.Complete(a[5].request_id));
+  const auto b = d.Assign(0.1);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(b[0].worker_id, a[5].worker_id);
+  // Twenty more: now the queue is longer than the farm, and every prefetch slot fills.
+  for (int i = 11; i < 31; ++i) d.Enqueue({1, 0, i});
+  const auto c = d.Assign(0.2);
+  EXPECT_EQ(c.size(), 8u);  // one prefetch slot on each of the eight workers
   std::set<std::string> got;
-  for (const auto& x : b) got.insert(x.worker_id);
-  EXPECT_EQ(got.size(), 3u);
+  for (const auto& x : c) got.insert(x.worker_id);
+  EXPECT_EQ(got.size(), 8u);
 }
 
 }  // namespace evogait::evolution
