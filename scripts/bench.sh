@@ -2,7 +2,8 @@
 # Regenerates the tables of docs/benchmarks.md from commands in this repository, and prints
 # the machine it ran on. Every table is rewritten in place between its markers
 # (<!-- BEGIN bench:NAME --> ... <!-- END bench:NAME -->), with the machine, date and commit.
-#   scripts/bench.sh                 trial throughput, system throughput, gateway latency (~5 min)
+#   scripts/bench.sh                 trial throughput and speed, system throughput and scaling, a farm of
+#                                    32 workers, gateway latency (~12 min)
 #   scripts/bench.sh --learning      also the learning table (~30 min on 2 cores)
 #   scripts/bench.sh --robustness    also the validation table (~5 min)
 #   scripts/bench.sh --all           everything above
@@ -105,8 +106,21 @@ log "trial throughput (trial_bench, 3 repetitions)"
 "$bin/trial_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_format=json --benchmark_min_time=1 > "$out/trial.json"
 
-log "whole system and gateway latency (system_bench)"
-"$bin/system_bench" --evaluations 200 --gateway-rows 100000 --requests 300 > "$out/system.md"
+log "trial speed against MuJoCo and the 0.5 ms reference (speed_bench)"
+"$bin/speed_bench" --rounds 5 --seeds 4 > "$out/speed.md"
+
+log "whole system, GA scaling and gateway latency (system_bench)"
+"$bin/system_bench" --evaluations 200 --ga-generations 10 --gateway-rows 100000 --requests 300 > "$out/system.md"
+
+log "a farm of 32 simulator processes (farm_bench.py, loopback and discovery server), one SQLite writer (store_bench)"
+{
+  python3 "$EVOGAIT_ROOT/scripts/farm_bench.py" --bin "$bin" --header --workers 32 --evaluations 2000
+  python3 "$EVOGAIT_ROOT/scripts/farm_bench.py" --bin "$bin" --workers 32 --evaluations 2000 --profile discovery-server
+  echo
+  echo "| writer | evaluations | rate |"
+  echo "|---|---|---|"
+  "$bin/store_bench" --rows 20000
+} > "$out/farm.md"
 
 if [ "$learning" = 1 ]; then
   log "learning (learning_bench --budgets 500,2000 --seeds 3)"

@@ -79,12 +79,20 @@ def system_tables(path, machine):
     tables = [t.strip() for t in re.split(r"\n\s*\n", text) if t.strip().startswith("|")]
     throughput = [t for t in tables if "efficiency" in t]
     latency = [t for t in tables if "p99" in t]
+    scaling = [t for t in tables if "2 / 1" in t]
     out = {}
+    if scaling:
+        out["scaling"] = header(machine, "build/bin/system_bench --ga-generations 10") + scaling[0] + "\n"
+
     if throughput:
         out["system"] = header(machine, "build/bin/system_bench --evaluations 200") + throughput[0] + "\n"
     if latency:
         out["gateway"] = header(machine, "build/bin/system_bench --gateway-rows 100000 --requests 300") + latency[0] + "\n"
     return out
+
+
+def raw_section(path, machine, command):
+    return header(machine, command) + open(path).read().strip() + "\n"
 
 
 def learning_table(path, machine):
@@ -150,6 +158,11 @@ def main():
     if os.path.exists(os.path.join(out_dir, "system.md")):
         for name, body in system_tables(os.path.join(out_dir, "system.md"), machine).items():
             doc = section(doc, name, body)
+    for name, command in (("speed", "build/bin/speed_bench --rounds 5 --seeds 4"),
+                          ("farm", "scripts/farm_bench.py --workers 32 --evaluations 2000 [--profile discovery-server]; "
+                                   "build/bin/store_bench --rows 20000")):
+        if os.path.exists(os.path.join(out_dir, name + ".md")):
+            doc = section(doc, name, raw_section(os.path.join(out_dir, name + ".md"), machine, command))
     if os.path.exists(os.path.join(out_dir, "learning.md")):
         doc = section(doc, "learning", learning_table(os.path.join(out_dir, "learning.md"), machine))
     if any(f.startswith("validate-") for f in os.listdir(out_dir)):
