@@ -113,7 +113,7 @@ std::vector<Assignment> Dispatcher::Assign(double now_s) {
         if (static_cast<int>(w.requests.size()) >= slots) continue;
         // At a generation's tail (no more queued trials than workers) nothing is prefetched: a
         // trial bound early to a busy worker would wait there while another worker idles.
-        if (pass == 1 && queued() <= workers_.size()) return out;
+        if (pass == 1 && (!prefetching() || queued() <= workers_.size())) return out;
         const std::optional<TaskKey> t = NextTask();
         if (!t) return out;
         Assignment a;
@@ -165,6 +165,13 @@ std::optional<TaskKey> Dispatcher::Complete(const std::string& request_id) {
   if (q != queues_.end())
     q->second.erase(std::remove(q->second.begin(), q->second.end(), *task), q->second.end());
   return task;
+}
+
+void Dispatcher::TrialTime(double wall_s) {
+  if (!(wall_s >= 0.0)) return;  // NaN or negative: not a time
+  // The first trials set the average; after that each one weighs a tenth.
+  mean_trial_s_ = trials_timed_ == 0 ? wall_s : 0.9 * mean_trial_s_ + 0.1 * wall_s;
+  ++trials_timed_;
 }
 
 std::vector<Dispatcher::WorkerView> Dispatcher::Workers() const {

@@ -6,7 +6,7 @@
 // - Each live worker is kept full: up to capacity + prefetch trials in flight, so a new trial is
 //   already waiting when one finishes. Running slots are filled on every worker before any
 //   prefetch slot, one trial per worker in turn, so a generation smaller than the farm still
-//   reaches every worker.
+//   reaches every worker. Prefetch slots are used only for short trials (prefetch_below_s).
 // - Experiments share the workers fairly: assignments take one trial from each experiment with
 //   work in turn (round robin).
 // - Every attempt has its own request id. The first result for a task completes it; results for
@@ -40,6 +40,11 @@ struct DispatcherOptions {
   double worker_timeout_s = 3.0;
   double request_timeout_s = 300.0;  // re-dispatch a trial in flight this long on a live worker
   int prefetch = 1;
+  // Prefetching hides the dispatch round trip (about a millisecond on loopback), which only
+  // matters for short trials; for long ones it gains nothing, and at a generation's end a
+  // prefetched trial waits behind a long one while another worker idles. So prefetch slots are
+  // used only while the recent trials (a moving average of their wall time) take less than this.
+  double prefetch_below_s = 0.05;
 };
 
 class Dispatcher {
@@ -57,6 +62,11 @@ class Dispatcher {
   std::vector<Assignment> Assign(double now_s);
   // The task a result completes, or nothing for an unknown, late or duplicate result.
   std::optional<TaskKey> Complete(const std::string& request_id);
+  // The wall time a worker reported for a finished request (for the prefetch rule).
+  void TrialTime(double wall_s);
+  bool prefetching() const {
+    return trials_timed_ == 0 || mean_trial_s_ < options_.prefetch_below_s;
+  }
 
   struct WorkerView {
     std::string worker_id;
@@ -90,6 +100,8 @@ class Dispatcher {
   std::map<std::string, Flight> in_flight_;             // by request id
   std::set<TaskKey> open_;                              // queued or in flight, not completed
   std::uint64_t next_request_ = 0;
+  double mean_trial_s_ = 0.0;  // moving average of the reported trial wall times
+  std::uint64_t trials_timed_ = 0;
 };
 
 }  // namespace evogait::evolution

@@ -191,6 +191,7 @@ void EvolutionApp::OnResult(const void* p) {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto task = dispatcher_.Complete(r.request_id());
     if (!task) return;  // unknown, late or duplicate
+    dispatcher_.TrialTime(r.wall_time_s());
     auto it = runs_.find(task->experiment_id);
     if (it == runs_.end()) return;
     run = it->second;

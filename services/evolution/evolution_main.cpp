@@ -10,13 +10,17 @@ int main(int argc, char** argv) {
   evogait::evolution::EvolutionConfig config;
   std::string log_level = "info";
   cli.add_option("--db", config.db_path, "SQLite database file (created if missing)")->required();
-  cli.add_option("--poll", config.poll_period_s, "seconds between database scans")->check(CLI::Range(0.05, 60.0))->capture_default_str();
-  cli.add_option("--worker-timeout", config.dispatcher.worker_timeout_s, "seconds of silence after which a worker is dead")
+  cli.add_option("--poll", config.poll_period_s, "seconds between database scans")
+      ->check(CLI::Range(0.05, 60.0))
+      ->capture_default_str();
+  cli.add_option("--worker-timeout", config.dispatcher.worker_timeout_s,
+                 "seconds of silence after which a worker is dead")
       ->check(CLI::Range(0.5, 600.0))
       ->capture_default_str();
   evogait::service::AddLogLevelOption(cli, log_level);
   if (auto code = evogait::service::ParseCommandLine(cli, argc, argv)) return *code;
   evogait::service::SetupLogging("evogait-evolution", log_level);
-  return evogait::service::RunApp<evogait::evolution::EvolutionApp>(
-      "evogait-evolution", [&] { return std::make_unique<evogait::evolution::EvolutionApp>(config); });
+  return evogait::service::RunApp<evogait::evolution::EvolutionApp>("evogait-evolution", [&] {
+    return std::make_unique<evogait::evolution::EvolutionApp>(config);
+  });
 }

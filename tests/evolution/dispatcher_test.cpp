@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -194,6 +195,28 @@ TEST(Dispatcher, FewerTrialsThanSlotsReachEveryWorker) {
   std::set<std::string> got;
   for (const auto& x : c) got.insert(x.worker_id);
   EXPECT_EQ(got.size(), 8u);
+}
+
+TEST(Dispatcher, PrefetchesOnlyWhileTrialsAreShort) {
+  Dispatcher d({3.0, 300.0, 1, 0.05});
+  d.WorkerSeen("a", 1, 0.0);
+  d.WorkerSeen("b", 1, 0.0);
+  for (int i = 0; i < 20; ++i) d.Enqueue(T(1, i));
+  EXPECT_TRUE(d.prefetching());  // nothing timed yet
+  const auto first = d.Assign(0.0);
+  ASSERT_EQ(first.size(), 4u);  // one running and one prefetched trial on each worker
+  EXPECT_NE(first[0].worker_id, first[1].worker_id);
+  for (int i = 0; i < 5; ++i) d.TrialTime(0.25);  // 10 s trials take about 0.25 s
+  EXPECT_FALSE(d.prefetching());
+  // Both running trials finish: each worker starts its prefetched one, and gets no new prefetch.
+  ASSERT_TRUE(d.Complete(first[0].request_id));
+  ASSERT_TRUE(d.Complete(first[1].request_id));
+  EXPECT_TRUE(d.Assign(0.1).empty());
+  for (int i = 0; i < 40; ++i) d.TrialTime(0.001);  // short trials again
+  EXPECT_TRUE(d.prefetching());
+  EXPECT_EQ(d.Assign(0.2).size(), 2u);  // the prefetch slots fill again
+  d.TrialTime(std::nan(""));            // not a time: ignored
+  EXPECT_TRUE(d.prefetching());
 }
 
 }  // namespace evogait::evolution
