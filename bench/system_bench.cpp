@@ -178,16 +178,21 @@ int main(int argc, char** argv) {
   }
 
   if (ga_generations > 0) {
+    // Interleaved repetitions and medians: one machine drifts by 15 % within minutes.
     const auto c = GaConfig(ga_generations);
-    const double l1 = LocalRate(dir, c, 1), l2 = LocalRate(dir, c, 2);
-    const double d1 = DistributedRate(dir, c, 1), d2 = DistributedRate(dir, c, 2);
-    std::printf(
-        "\n| GA, population 20, %d generations, 10 s trials | 1 core: eval/s | 2 cores: eval/s | "
-        "**2 / 1** |\n|---|---|---|---|\n",
-        ga_generations);
-    std::printf("| in-process (threads) | %.2f | %.2f | **%.2f** |\n", l1, l2, l2 / l1);
-    std::printf("| evolution service + simulator processes | %.2f | %.2f | **%.2f** |\n", d1, d2,
-                d2 / d1);
+    std::vector<double> l1, l2, d1, d2;
+    for (int r = 0; r < ga_repetitions; ++r) {
+      l1.push_back(LocalRate(dir, c, 1));
+      l2.push_back(LocalRate(dir, c, 2));
+      d1.push_back(DistributedRate(dir, c, 1));
+      d2.push_back(DistributedRate(dir, c, 2));
+    }
+    const double ml1 = Quantile(l1, 0.5), ml2 = Quantile(l2, 0.5), md1 = Quantile(d1, 0.5), md2 = Quantile(d2, 0.5);
+    std::printf("\n| GA, population 20, %d generations, 10 s trials (median of %d interleaved runs) | 1 core: eval/s | 2 cores: "
+                "eval/s | **2 / 1** |\n|---|---|---|---|\n",
+                ga_generations, ga_repetitions);
+    std::printf("| in-process (threads) | %.2f | %.2f | **%.2f** |\n", ml1, ml2, ml2 / ml1);
+    std::printf("| evolution service + simulator processes | %.2f | %.2f | **%.2f** |\n", md1, md2, md2 / md1);
     std::fflush(stdout);
   }
 
