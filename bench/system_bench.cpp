@@ -150,6 +150,9 @@ int main(int argc, char** argv) {
   int ga_generations = 0;
   app.add_option("--ga-generations", ga_generations,
                  "also the GA scaling table, with this many generations");
+  int ga_repetitions = 3;
+  app.add_option("--ga-repetitions", ga_repetitions, "interleaved runs of each GA setup (medians)")
+      ->check(CLI::Range(1, 20));
   bool skip_throughput = false;
   app.add_flag("--skip-throughput", skip_throughput, "no throughput table");
   bool skip_gateway = false;
