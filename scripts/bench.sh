@@ -3,7 +3,7 @@
 # the machine it ran on. Every table is rewritten in place between its markers
 # (<!-- BEGIN bench:NAME --> ... <!-- END bench:NAME -->), with the machine, date and commit.
 #   scripts/bench.sh                 trial throughput and speed, system throughput and scaling, a farm of
-#                                    32 workers, gateway latency (~12 min)
+#                                    32 workers, gateway latency (~20 min)
 #   scripts/bench.sh --learning      also the learning table (~30 min on 2 cores)
 #   scripts/bench.sh --robustness    also the validation table (~5 min)
 #   scripts/bench.sh --all           everything above
@@ -108,6 +108,8 @@ log "trial throughput (trial_bench, 3 repetitions)"
 
 log "trial speed against MuJoCo and the 0.5 ms reference (speed_bench)"
 "$bin/speed_bench" --rounds 5 --seeds 4 > "$out/speed.md"
+echo "CPU: $machine"
+cat "$out/speed.md"
 
 log "whole system, GA scaling and gateway latency (system_bench)"
 "$bin/system_bench" --evaluations 200 --ga-generations 10 --gateway-rows 100000 --requests 300 > "$out/system.md"
