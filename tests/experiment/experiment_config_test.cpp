@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "evogait/common/error.h"
 
 namespace evogait::experiment {
@@ -103,9 +107,15 @@ TEST(ExperimentConfig, SearchSpaceAndPlannedEvaluations) {
   EXPECT_EQ(*space.dims[0].fixed, 0.8);
   EXPECT_FALSE(space.dims[1].fixed);
   j["algorithm"] = "grid";
-  j["fixed_genes"] = {{"frequency_hz", 1.0}, {"hip_pitch_amplitude_deg", 0.0}, {"hip_pitch_offset_deg", -20.0},
-                      {"knee_pitch_amplitude_deg", 0.0}, {"knee_pitch_phase_rad", 0.0}, {"knee_pitch_offset_deg", 40.0},
-                      {"ankle_pitch_amplitude_deg", 0.0}, {"ankle_pitch_phase_rad", 0.0}, {"ankle_pitch_offset_deg", -20.0}};
+  j["fixed_genes"] = {{"frequency_hz", 1.0},
+                      {"hip_pitch_amplitude_deg", 0.0},
+                      {"hip_pitch_offset_deg", -20.0},
+                      {"knee_pitch_amplitude_deg", 0.0},
+                      {"knee_pitch_phase_rad", 0.0},
+                      {"knee_pitch_offset_deg", 40.0},
+                      {"ankle_pitch_amplitude_deg", 0.0},
+                      {"ankle_pitch_phase_rad", 0.0},
+                      {"ankle_pitch_offset_deg", -20.0}};
   EXPECT_EQ(PlannedEvaluations(ExperimentConfigFromJson(j)), 100);  // swing amplitude levels
   j["algorithm"] = "ga";
   EXPECT_EQ(PlannedEvaluations(ExperimentConfigFromJson(j)), 200);
@@ -125,7 +135,8 @@ TEST(ExperimentConfig, FrequencyRangeIsStatedPerExperiment) {
   EXPECT_EQ(space.dims[0].levels, 25);
   EXPECT_EQ(ToJson(ExperimentConfigFromJson(j))["frequency_range_hz"], nlohmann::json({0.1, 2.5}));
   j["frequency_range_hz"] = {1.0, 3.0};
-  EXPECT_NE(ErrorOf(j).find("frequency_range_hz: must be [min, max] with 0.1 <= min < max <= 2.5"), std::string::npos);
+  EXPECT_NE(ErrorOf(j).find("frequency_range_hz: must be [min, max] with 0.1 <= min < max <= 2.5"),
+            std::string::npos);
   j["frequency_range_hz"] = {1.0};
   EXPECT_EQ(ErrorOf(j), "frequency_range_hz: expected [min, max]");
   j = Demo();
@@ -138,8 +149,9 @@ TEST(ExperimentConfig, FrequencyRangeIsStatedPerExperiment) {
 TEST(ExperimentConfig, Nsga2Objectives) {
   auto j = Demo();
   j["algorithm"] = "nsga2";
-  j["nsga2"] = {{"objectives", {{{"indicator", "speed_mps"}, {"goal", "max"}},
-                                {{"indicator", "cost_of_transport"}, {"goal", "min"}, {"reference", 3}}}}};
+  j["nsga2"] = {{"objectives",
+                 {{{"indicator", "speed_mps"}, {"goal", "max"}},
+                  {{"indicator", "cost_of_transport"}, {"goal", "min"}, {"reference", 3}}}}};
   const auto c = ExperimentConfigFromJson(j);
   ASSERT_EQ(c.nsga2.objectives.size(), 2u);
   EXPECT_TRUE(c.nsga2.objectives[0].maximise);
@@ -197,9 +209,11 @@ TEST(ExperimentConfig, DefaultsThatLearn) {
   EXPECT_EQ(c.fixed_genes, (std::map<std::string, double>{{"frequency_hz", 2.0}}));
   auto opt = MakeOptimizer(c);
   for (const auto& p : opt->Ask()) EXPECT_EQ(p[0], 2.0);  // frequency_hz is gene 0
-  const auto free = ExperimentConfigFromJson({{"name", "free"}, {"fixed_genes", nlohmann::json::object()}});
+  const auto free =
+      ExperimentConfigFromJson({{"name", "free"}, {"fixed_genes", nlohmann::json::object()}});
   EXPECT_TRUE(free.fixed_genes.empty());
-  const auto other = ExperimentConfigFromJson({{"name", "o"}, {"fixed_genes", {{"swing_amplitude", 0}}}});
+  const auto other =
+      ExperimentConfigFromJson({{"name", "o"}, {"fixed_genes", {{"swing_amplitude", 0}}}});
   EXPECT_EQ(other.fixed_genes, (std::map<std::string, double>{{"swing_amplitude", 0.0}}));
   const auto trial = ExperimentConfigFromJson({{"name", "t"}, {"trial", {{"duration_s", 5}}}});
   EXPECT_EQ(trial.trial.fitness.preset, sim::FitnessPreset::kUpright);
@@ -215,3 +229,23 @@ TEST(ExperimentConfig, DefaultsThatLearn) {
 }
 
 }  // namespace evogait::experiment
+
+// Every experiment configuration committed under config/experiments loads and validates as is,
+// so that the documents' "run it with --config" commands work.
+TEST(ExperimentConfig, CommittedConfigurationsLoad) {
+  namespace fs = std::filesystem;
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(EVOGAIT_CONFIG_DIR) / "experiments")) {
+    if (entry.path().extension() != ".json") continue;
+    std::ifstream in(entry.path());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    SCOPED_TRACE(entry.path().string());
+    evogait::experiment::ExperimentConfig c;
+    ASSERT_NO_THROW(
+        c = evogait::experiment::ExperimentConfigFromJson(nlohmann::json::parse(ss.str())));
+    EXPECT_FALSE(c.name.empty());
+    ++n;
+  }
+  EXPECT_GE(n, 8);  // demo, robust, robust-from-fast, transfer, transfer-fast, three straight-*
+}
