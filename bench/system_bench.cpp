@@ -190,12 +190,26 @@ int main(int argc, char** argv) {
       d1.push_back(DistributedRate(dir, c, 1));
       d2.push_back(DistributedRate(dir, c, 2));
     }
-    const double ml1 = Quantile(l1, 0.5), ml2 = Quantile(l2, 0.5), md1 = Quantile(d1, 0.5), md2 = Quantile(d2, 0.5);
-    std::printf("\n| GA, population 20, %d generations, 10 s trials (median of %d interleaved runs) | 1 core: eval/s | 2 cores: "
-                "eval/s | **2 / 1** |\n|---|---|---|---|\n",
+    // Each repetition's own ratio (its 1- and 2-core runs are minutes apart, not tens of
+    // minutes), and their median.
+    std::vector<double> rl, rd;
+    std::string runs_l, runs_d;
+    for (int r = 0; r < ga_repetitions; ++r) {
+      rl.push_back(l2[static_cast<std::size_t>(r)] / l1[static_cast<std::size_t>(r)]);
+      rd.push_back(d2[static_cast<std::size_t>(r)] / d1[static_cast<std::size_t>(r)]);
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%s%.2f", r ? ", " : "", rl.back());
+      runs_l += buf;
+      std::snprintf(buf, sizeof buf, "%s%.2f", r ? ", " : "", rd.back());
+      runs_d += buf;
+    }
+    std::printf("\n| GA, population 20, %d generations, 10 s trials (%d interleaved runs) | 1 core: eval/s (median) | "
+                "2 cores: eval/s (median) | 2 / 1 in each run | **median of 2 / 1** |\n|---|---|---|---|---|\n",
                 ga_generations, ga_repetitions);
-    std::printf("| in-process (threads) | %.2f | %.2f | **%.2f** |\n", ml1, ml2, ml2 / ml1);
-    std::printf("| evolution service + simulator processes | %.2f | %.2f | **%.2f** |\n", md1, md2, md2 / md1);
+    std::printf("| in-process (threads) | %.2f | %.2f | %s | **%.2f** |\n", Quantile(l1, 0.5), Quantile(l2, 0.5),
+                runs_l.c_str(), Quantile(rl, 0.5));
+    std::printf("| evolution service + simulator processes | %.2f | %.2f | %s | **%.2f** |\n", Quantile(d1, 0.5),
+                Quantile(d2, 0.5), runs_d.c_str(), Quantile(rd, 0.5));
     std::fflush(stdout);
   }
 
