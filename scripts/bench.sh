@@ -112,7 +112,7 @@ echo "CPU: $machine"
 cat "$out/speed.md"
 
 log "whole system, GA scaling and gateway latency (system_bench)"
-"$bin/system_bench" --evaluations 200 --ga-generations 10 --gateway-rows 100000 --requests 300 > "$out/system.md"
+"$bin/system_bench" --evaluations 200 --ga-generations 10 --ga-repetitions 5 --gateway-rows 100000 --requests 300 > "$out/system.md"
 
 log "a farm of 32 simulator processes (farm_bench.py, loopback and discovery server), one SQLite writer (store_bench)"
 {

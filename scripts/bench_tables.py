@@ -82,7 +82,7 @@ def system_tables(path, machine):
     scaling = [t for t in tables if "2 / 1" in t]
     out = {}
     if scaling:
-        out["scaling"] = header(machine, "build/bin/system_bench --ga-generations 10") + scaling[0] + "\n"
+        out["scaling"] = header(machine, "build/bin/system_bench --ga-generations 10 --ga-repetitions 5") + scaling[0] + "\n"
 
     if throughput:
         out["system"] = header(machine, "build/bin/system_bench --evaluations 200") + throughput[0] + "\n"
