@@ -203,13 +203,16 @@ int main(int argc, char** argv) {
       std::snprintf(buf, sizeof buf, "%s%.2f", r ? ", " : "", rd.back());
       runs_d += buf;
     }
-    std::printf("\n| GA, population 20, %d generations, 10 s trials (%d interleaved runs) | 1 core: eval/s (median) | "
-                "2 cores: eval/s (median) | 2 / 1 in each run | **median of 2 / 1** |\n|---|---|---|---|---|\n",
-                ga_generations, ga_repetitions);
-    std::printf("| in-process (threads) | %.2f | %.2f | %s | **%.2f** |\n", Quantile(l1, 0.5), Quantile(l2, 0.5),
-                runs_l.c_str(), Quantile(rl, 0.5));
-    std::printf("| evolution service + simulator processes | %.2f | %.2f | %s | **%.2f** |\n", Quantile(d1, 0.5),
-                Quantile(d2, 0.5), runs_d.c_str(), Quantile(rd, 0.5));
+    std::printf(
+        "\n| GA, population 20, %d generations, 10 s trials (%d interleaved runs) | 1 core: eval/s "
+        "(median) | "
+        "2 cores: eval/s (median) | 2 / 1 in each run | **median of 2 / 1** "
+        "|\n|---|---|---|---|---|\n",
+        ga_generations, ga_repetitions);
+    std::printf("| in-process (threads) | %.2f | %.2f | %s | **%.2f** |\n", Quantile(l1, 0.5),
+                Quantile(l2, 0.5), runs_l.c_str(), Quantile(rl, 0.5));
+    std::printf("| evolution service + simulator processes | %.2f | %.2f | %s | **%.2f** |\n",
+                Quantile(d1, 0.5), Quantile(d2, 0.5), runs_d.c_str(), Quantile(rd, 0.5));
     std::fflush(stdout);
   }
 
