@@ -111,8 +111,9 @@ std::vector<Assignment> Dispatcher::Assign(double now_s) {
         Worker& w = it->second;
         const int slots = w.capacity + (pass == 1 ? options_.prefetch : 0);
         if (static_cast<int>(w.requests.size()) >= slots) continue;
-        // At a generation's tail (no more queued trials than workers) nothing is prefetched: a
-        // trial bound early to a busy worker would wait there while another worker idles.
+        // Nothing is prefetched for long trials (prefetching()) or at a generation's tail (no
+        // more queued trials than workers): a trial bound early to a busy worker would wait
+        // there while another worker idles.
         if (pass == 1 && (!prefetching() || queued() <= workers_.size())) return out;
         const std::optional<TaskKey> t = NextTask();
         if (!t) return out;
