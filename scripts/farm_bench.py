@@ -192,6 +192,14 @@ def main():
     ap.add_argument("--duration", type=float, default=0.05)
     ap.add_argument("--header", action="store_true")
     args = ap.parse_args()
+    for b in ("evogait-evolution", "evogait-gateway", "evogait-simulator", "evogait-evolve"):
+        if not os.access(os.path.join(args.bin, b), os.X_OK):
+            raise SystemExit(f"farm_bench: no {b} in {args.bin}; build first (scripts/test.sh builds everything)")
+    if args.profile == "discovery-server" and not any(
+            os.access(os.path.join(d, "fast-discovery-server"), os.X_OK) for d in os.environ.get("PATH", "").split(":")):
+        raise SystemExit("farm_bench: fast-discovery-server is not on PATH (Debian package fastdds-tools)")
+    if args.workers < 1 or args.evaluations < 50 or not 0.01 <= args.duration <= 600:
+        raise SystemExit("farm_bench: --workers >= 1, --evaluations >= 50 and --duration in [0.01, 600] s")
     if args.header:
         print("| DDS discovery | workers | all seen after | eval/s (in one process, 2 threads) | least-used worker's share "
               "| dispatch overhead per evaluation | evolution service: CPU per evaluation, peak memory | simulator: peak memory |")
