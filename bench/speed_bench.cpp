@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <mutex>
@@ -21,7 +20,7 @@
 #include <thread>
 #include <vector>
 
-#include "evogait/common/json_fields.h"
+#include "bench_util.h"
 #include "evogait/gait/cpg.h"
 #include "evogait/gait/genome.h"
 #include "evogait/sim/engine.h"
@@ -31,18 +30,8 @@ using namespace evogait;
 
 namespace {
 
-const sim::SimModel& Nao() {
-  static const auto model = sim::SimModel::LoadFile(sim::SimModel::DefaultUrdfPath());
-  return *model;
-}
-
-gait::Genome Genome(const std::string& name) {
-  const std::string path = std::string(EVOGAIT_CONFIG_DIR) + "/genomes/" + name + ".json";
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return gait::GenomeFromJson(ParseJson(ss.str(), path));
-}
+using bench::CommittedGenome;
+using bench::Nao;
 
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -67,14 +56,15 @@ std::string Kilo(double steps_per_s) {
   return Fixed(steps_per_s / 1000.0, 1) + "k";
 }
 
-// Steps per second of one trial.
+// Steps per second of one trial (recording its trajectory into `record` if given).
 struct Timed {
   sim::TrialResult result;
   double steps_per_s;
 };
-Timed TimeTrial(const gait::Genome& g, const sim::TrialOptions& o) {
+Timed TimeTrial(const gait::Genome& g, const sim::TrialOptions& o,
+                sim::Trajectory* record = nullptr) {
   const double t0 = Now();
-  auto r = sim::EvaluateGait(Nao(), g, o);
+  auto r = sim::EvaluateGait(Nao(), g, o, record);
   const double s = Now() - t0;
   return {r, static_cast<double>(r.physics_steps) / s};
 }
@@ -123,7 +113,7 @@ void SpeedSection(const std::vector<std::string>& gaits, int rounds) {
             << "|---|---|---|---|---|---|\n";
   std::vector<double> ratios;
   for (const auto& name : gaits) {
-    const auto g = Genome(name);
+    const auto g = CommittedGenome(name);
     std::vector<double> b, m;
     sim::TrialResult rb, rm;
     for (int r = 0; r < rounds; ++r) {
@@ -144,17 +134,18 @@ void SpeedSection(const std::vector<std::string>& gaits, int rounds) {
 }
 
 struct Setting {
-  std::string label;
   double step_s;
   int iterations;
 };
 
 void AccuracySection(const std::vector<std::string>& gaits, int seeds, double noise_deg,
                      int threads, int rounds) {
-  const Setting reference{"reference", 0.0005, 50};
-  const std::vector<Setting> settings = {{"default", 0.002, 10}, {"", 0.002, 5},  {"", 0.002, 20},
-                                         {"", 0.002, 50},        {"", 0.004, 10}, {"", 0.001, 10},
-                                         {"", 0.001, 20}};
+  const Setting reference{0.0005, 50};
+  // The first setting is the default.
+  const std::vector<Setting> settings = {{0.002, 10}, {0.002, 5},  {0.002, 20}, {0.002, 50},
+                                         {0.004, 10}, {0.001, 10}, {0.001, 20}};
+  std::vector<gait::Genome> genomes;  // read once, not once per trial
+  for (const auto& name : gaits) genomes.push_back(CommittedGenome(name));
   // results[setting][gait][seed]: seed 0 is the nominal trial (no noise).
   const int per_gait = seeds + 1;
   std::vector<std::vector<std::vector<sim::TrialResult>>> res(
@@ -171,7 +162,7 @@ void AccuracySection(const std::vector<std::string>& gaits, int seeds, double no
             o.start_noise_deg = noise_deg;
             o.seed = static_cast<std::uint64_t>(1000 + k);
           }
-          res[s][gi][static_cast<std::size_t>(k)] = sim::EvaluateGait(Nao(), Genome(gaits[gi]), o);
+          res[s][gi][static_cast<std::size_t>(k)] = sim::EvaluateGait(Nao(), genomes[gi], o);
         });
       }
     }
@@ -214,7 +205,7 @@ void AccuracySection(const std::vector<std::string>& gaits, int seeds, double no
   }
 
   // Speed of each setting against MuJoCo's default trial, interleaved, on the first gait.
-  const auto g = Genome(gaits.front());
+  const auto& g = genomes.front();
   std::vector<std::vector<double>> sps(settings.size());
   std::vector<double> mj;
   for (int r = 0; r < rounds; ++r) {
@@ -260,25 +251,13 @@ void AccuracySection(const std::vector<std::string>& gaits, int seeds, double no
 
 // Steps per second of the same world with the trial's controller and nothing else.
 double ControllerOnly(const gait::Genome& g, const sim::TrialOptions& o) {
-  const auto pattern = gait::MakePattern(g);
   const double t0 = Now();
-  auto world = sim::MakeEngine(o.engine, Nao(), o.physics, o.servo);
-  world->Place(gait::NeutralPosture());
-  const auto per_tick =
-      static_cast<long long>(std::llround(1.0 / (o.servo.control_rate_hz * o.physics.time_step_s)));
-  const auto settle = static_cast<long long>(std::llround(o.settle_s / o.physics.time_step_s));
-  for (long long i = 0; i < settle; ++i) world->Step();
-  const auto ticks = static_cast<long long>(std::llround(o.duration_s * o.servo.control_rate_hz));
-  for (long long k = 0; k < ticks; ++k) {
-    world->SetTargets(
-        gait::BlendedTargets(pattern, static_cast<double>(k) / o.servo.control_rate_hz, o.blend_s));
-    for (long long i = 0; i < per_tick; ++i) world->Step();
-  }
-  return static_cast<double>(settle + ticks * per_tick) / (Now() - t0);
+  const long long steps = bench::StepControllerOnly(g, o);
+  return static_cast<double>(steps) / (Now() - t0);
 }
 
 void OverheadSection(const std::string& gait_name, int rounds) {
-  const auto g = Genome(gait_name);
+  const auto g = CommittedGenome(gait_name);
   const sim::TrialOptions o;
   sim::TrialOptions push = o;
   push.physics.push_impulse_n_s = 0.5;
@@ -288,12 +267,8 @@ void OverheadSection(const std::string& gait_name, int rounds) {
   for (int r = 0; r < rounds; ++r) {
     bare.push_back(ControllerOnly(g, o));
     trial.push_back(TimeTrial(g, o).steps_per_s);
-    {
-      sim::Trajectory t;
-      const double t0 = Now();
-      const auto res = sim::EvaluateGait(Nao(), g, o, &t);
-      rec.push_back(static_cast<double>(res.physics_steps) / (Now() - t0));
-    }
+    sim::Trajectory t;
+    rec.push_back(TimeTrial(g, o, &t).steps_per_s);
     pushed.push_back(TimeTrial(g, push).steps_per_s);
   }
   const double b = Median(bare);

@@ -10,14 +10,12 @@
 // Run: build/bin/trial_bench [--benchmark_filter=...]; scripts/bench.sh renders the tables.
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-#include <sstream>
 #include <thread>
 #include <vector>
 
-#include "evogait/common/json_fields.h"
-#include "evogait/gait/genome.h"
+#include "bench_util.h"
 #include "evogait/gait/cpg.h"
+#include "evogait/gait/genome.h"
 #include "evogait/sim/physics_world.h"
 #include "evogait/sim/trial.h"
 
@@ -26,20 +24,10 @@ namespace {
 using evogait::sim::SimModel;
 using evogait::sim::TrialOptions;
 
-const SimModel& Nao() {
-  static const auto model = SimModel::LoadFile(SimModel::DefaultUrdfPath());
-  return *model;
-}
-
-evogait::gait::Genome Genome(const std::string& name) {
-  std::ifstream in(std::string(EVOGAIT_CONFIG_DIR) + "/genomes/" + name);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return evogait::gait::GenomeFromJson(evogait::ParseJson(ss.str(), name));
-}
+using evogait::bench::Nao;
 
 void RunTrials(benchmark::State& state, const std::string& genome, TrialOptions options) {
-  const auto g = Genome(genome);
+  const auto g = evogait::bench::CommittedGenome(genome);
   double sim_s = 0.0;
   double steps = 0.0;
   for (auto _ : state) {
@@ -56,9 +44,16 @@ void BM_WalkingTrial(benchmark::State& state) {
   TrialOptions o;
   o.physics.time_step_s = static_cast<double>(state.range(0)) * 1e-3;
   o.physics.solver_iterations = static_cast<int>(state.range(1));
-  RunTrials(state, "walking.json", o);
+  RunTrials(state, "walking", o);
 }
-BENCHMARK(BM_WalkingTrial)->ArgNames({"step_ms", "iterations"})->Args({2, 10})->Args({1, 10})->Args({2, 5})->Args({2, 20})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WalkingTrial)
+    ->ArgNames({"step_ms", "iterations"})
+    ->Args({2, 10})
+    ->Args({1, 10})
+    ->Args({2, 5})
+    ->Args({2, 20})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // 5500 steps: the length of a default trial (1 s settle + 10 s gait at 2 ms).
 constexpr long long kTrialSteps = 5500;
@@ -81,19 +76,12 @@ BENCHMARK(BM_BareStanding)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ControllerOnly(benchmark::State& state) {
   const TrialOptions o;
-  const auto pattern = evogait::gait::MakePattern(Genome("walking.json"));
-  const long long per_tick = 5;  // 100 Hz control at a 2 ms step
+  const auto genome = evogait::bench::CommittedGenome("walking");
   double steps = 0.0;
   for (auto _ : state) {
-    evogait::sim::PhysicsWorld world(Nao(), o.physics, o.servo);
-    world.Place(evogait::gait::NeutralPosture());
-    for (long long i = 0; i < 500; ++i) world.Step();  // settle
-    for (long long k = 0; k < 1000; ++k) {
-      world.SetTargets(evogait::gait::BlendedTargets(pattern, static_cast<double>(k) * 0.01, o.blend_s));
-      for (long long i = 0; i < per_tick; ++i) world.Step();
-    }
-    steps += static_cast<double>(kTrialSteps);
-    benchmark::DoNotOptimize(world.time_s());
+    const long long n = evogait::bench::StepControllerOnly(genome, o);
+    steps += static_cast<double>(n);
+    benchmark::DoNotOptimize(n);
   }
   state.counters["steps_per_s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
   state.counters["real_time_factor"] =
@@ -105,15 +93,19 @@ BENCHMARK(BM_ControllerOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_WalkingTrialMujoco(benchmark::State& state) {
   TrialOptions o;
   o.engine = evogait::sim::EngineKind::kMujoco;
-  RunTrials(state, "walking.json", o);
+  RunTrials(state, "walking", o);
 }
 BENCHMARK(BM_WalkingTrialMujoco)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_StandingTrial(benchmark::State& state) { RunTrials(state, "standing.json", TrialOptions{}); }
+void BM_StandingTrial(benchmark::State& state) {
+  RunTrials(state, "standing", TrialOptions{});
+}
 BENCHMARK(BM_StandingTrial)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Several trials at once on separate threads sharing one model (throughput per process).
-void BM_WalkingTrialThreads(benchmark::State& state) { RunTrials(state, "walking.json", TrialOptions{}); }
+void BM_WalkingTrialThreads(benchmark::State& state) {
+  RunTrials(state, "walking", TrialOptions{});
+}
 BENCHMARK(BM_WalkingTrialThreads)->ThreadRange(1, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

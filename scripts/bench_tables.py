@@ -83,7 +83,6 @@ def system_tables(path, machine):
     out = {}
     if scaling:
         out["scaling"] = header(machine, "build/bin/system_bench --ga-generations 10 --ga-repetitions 5") + scaling[0] + "\n"
-
     if throughput:
         out["system"] = header(machine, "build/bin/system_bench --evaluations 200") + throughput[0] + "\n"
     if latency:

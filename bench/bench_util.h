@@ -1,0 +1,51 @@
+// What the trial benchmarks share: the robot model loaded once, the committed genomes by name,
+// and the reference run "the trial's controller and nothing else".
+#pragma once
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "evogait/common/json_fields.h"
+#include "evogait/gait/cpg.h"
+#include "evogait/gait/genome.h"
+#include "evogait/sim/engine.h"
+
+namespace evogait::bench {
+
+inline const sim::SimModel& Nao() {
+  static const auto model = sim::SimModel::LoadFile(sim::SimModel::DefaultUrdfPath());
+  return *model;
+}
+
+// A committed genome, config/genomes/NAME.json.
+inline gait::Genome CommittedGenome(const std::string& name) {
+  const std::string path = std::string(EVOGAIT_CONFIG_DIR) + "/genomes/" + name + ".json";
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return gait::GenomeFromJson(ParseJson(ss.str(), path));
+}
+
+// Steps a fresh world of the options' engine through a trial's exact schedule (settle, then the
+// CPG's blended targets at the control rate) with nothing else: no indicators, fall check, sole
+// sampling, energy or recording. Returns the physics steps taken.
+inline long long StepControllerOnly(const gait::Genome& genome, const sim::TrialOptions& o) {
+  const auto pattern = gait::MakePattern(genome);
+  auto world = sim::MakeEngine(o.engine, Nao(), o.physics, o.servo);
+  world->Place(gait::NeutralPosture());
+  const auto per_tick =
+      static_cast<long long>(std::llround(1.0 / (o.servo.control_rate_hz * o.physics.time_step_s)));
+  const auto settle = static_cast<long long>(std::llround(o.settle_s / o.physics.time_step_s));
+  for (long long i = 0; i < settle; ++i) world->Step();
+  const auto ticks = static_cast<long long>(std::llround(o.duration_s * o.servo.control_rate_hz));
+  for (long long k = 0; k < ticks; ++k) {
+    world->SetTargets(
+        gait::BlendedTargets(pattern, static_cast<double>(k) / o.servo.control_rate_hz, o.blend_s));
+    for (long long i = 0; i < per_tick; ++i) world->Step();
+  }
+  return settle + ticks * per_tick;
+}
+
+}  // namespace evogait::bench
