@@ -93,13 +93,19 @@ int main(int argc, char** argv) {
   eval->add_option("--record", record_path, "write the trajectory to this JSON file");
 
   auto* validate = app.add_subcommand("validate", "run a genome under fresh perturbed conditions and report how it holds up");
-  std::string validate_genome, validate_options;
+  std::string validate_genome, validate_options, validate_ranges;
   int validate_conditions = 50;
   long long validate_seed = 1;
   validate->add_option("--genome", validate_genome, "genome JSON file")->required();
   validate->add_option("--conditions", validate_conditions, "number of conditions")->check(CLI::Range(1, 1000))->capture_default_str();
   validate->add_option("--seed", validate_seed, "seed of the validation conditions")->capture_default_str();
-  validate->add_option("--options", validate_options, "trial options JSON file (nominal settings)");
+  validate->add_option("--options", validate_options,
+                       "trial options JSON file (nominal settings; each condition draws the step, "
+                       "solver iterations, "
+                       "friction, masses, push and slope from --ranges)");
+  validate->add_option("--ranges", validate_ranges,
+                       "condition ranges JSON file, the keys of an experiment's robust.ranges "
+                       "(default: its defaults)");
   std::string validate_engine = "bullet";
   validate->add_option("--engine", validate_engine, "physics engine: bullet or mujoco")->check(engine_check)->capture_default_str();
   bool validate_per_condition = false;
@@ -178,8 +184,15 @@ int main(int argc, char** argv) {
       evogait::sim::TrialOptions options = LoadOptions(validate_options);
       if (validate_seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
       options.engine = evogait::sim::EngineKindFromString(validate_engine, "--engine");
-      auto report = evogait::sim::ValidateGenome(*model, genome, options, evogait::sim::ConditionRanges{},
-                                                 validate_conditions, static_cast<std::uint64_t>(validate_seed));
+      const auto ranges = validate_ranges.empty()
+                              ? evogait::sim::ConditionRanges{}
+                              : evogait::sim::ConditionRangesFromJson(
+                                    evogait::ParseJson(ReadFile(validate_ranges, "ranges"),
+                                                       "ranges " + validate_ranges),
+                                    "ranges");
+      auto report =
+          evogait::sim::ValidateGenome(*model, genome, options, ranges, validate_conditions,
+                                       static_cast<std::uint64_t>(validate_seed));
       if (!validate_per_condition) report.erase("per_condition");
       std::cout << report.dump() << "\n";
       return 0;

@@ -84,6 +84,21 @@ TEST(ExperimentConfig, ErrorsNameTheField) {
   EXPECT_EQ(ErrorOf(j), "seed: must be >= 0");
 }
 
+// With robust conditions, a trial setting that every condition replaces is refused by name; the
+// same setting without conditions is the trial's own.
+TEST(ExperimentConfig, RobustConditionsRefuseSettingsTheyReplace) {
+  auto j = Demo();
+  j["trial"]["physics"] = {{"foot_friction", 0.6}};
+  EXPECT_EQ(ErrorOf(j), "");
+  j["robust"] = {{"conditions", 2}};
+  EXPECT_EQ(
+      ErrorOf(j).rfind("trial.physics.foot_friction: every robust condition sets its own value", 0),
+      0u)
+      << ErrorOf(j);
+  j["trial"]["physics"] = {{"gravity_mps2", 9.0}};  // not drawn by a condition
+  EXPECT_EQ(ErrorOf(j), "");
+}
+
 // Limits protect the machine: population x generations is capped, and so is trial length.
 TEST(ExperimentConfig, LimitsProtectTheMachine) {
   auto j = Demo();

@@ -128,6 +128,42 @@ TEST(RobustOptions, JsonAndErrors) {
   EXPECT_THROW(RobustOptionsFromJson(nlohmann::json::parse(R"({"ranges": {"mass_spread": 0.9}})"), "robust"), Error);
 }
 
+// Ranges alone (validate --ranges): keys left out keep their defaults, a bad value or an unknown
+// key names its path.
+TEST(ConditionRanges, JsonKeepsDefaultsAndNamesErrors) {
+  const auto r = ConditionRangesFromJson(
+      nlohmann::json::parse(
+          R"({"time_steps_s": [0.0005], "solver_iterations": [50], "engines": ["mujoco"]})"),
+      "ranges");
+  EXPECT_EQ(r.time_steps_s, std::vector<double>{0.0005});
+  EXPECT_EQ(r.solver_iterations, std::vector<int>{50});
+  ASSERT_EQ(r.engines.size(), 1u);
+  EXPECT_EQ(r.engines[0], EngineKind::kMujoco);
+  EXPECT_EQ(r.foot_friction_min, ConditionRanges{}.foot_friction_min);
+  for (const char* bad : {R"({"solver_iterations": [0]})", R"({"time_step_s": [0.001]})",
+                          R"({"engines": "bullet"})"}) {
+    try {
+      ConditionRangesFromJson(nlohmann::json::parse(bad), "ranges");
+      FAIL() << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("ranges."), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Settings that every condition replaces are named, so that they are not dropped silently.
+TEST(Conditions, FieldsDrawnByConditionsNamesOnlyChangedOnes) {
+  TrialOptions o;
+  EXPECT_TRUE(FieldsDrawnByConditions(o).empty());
+  o.duration_s = 3.0;  // not drawn
+  o.physics.gravity_mps2 = 9.0;
+  EXPECT_TRUE(FieldsDrawnByConditions(o).empty());
+  o.physics.solver_iterations = 50;
+  o.physics.slope_deg = 1.0;
+  EXPECT_EQ(FieldsDrawnByConditions(o),
+            (std::vector<std::string>{"physics.solver_iterations", "physics.slope_deg"}));
+}
+
 // A robust evaluation runs one trial per condition; its fitness is the aggregate and its
 // indicators are the worst condition's. It is deterministic.
 TEST(EvaluateGenome, AggregatesConditions) {
@@ -177,6 +213,31 @@ TEST(ValidateGenome, ReportsSurvivalAndDistributions) {
   EXPECT_EQ(j["per_condition"].size(), 4u);
   EXPECT_TRUE(j.contains("foot_slip_per_speed"));
   EXPECT_THROW(ValidateGenome(*Nao(), GenomeFile("walking.json"), o, ConditionRanges{}, 0, 9), Error);
+}
+
+// A validation refuses a physics setting its conditions would replace, and honours the ranges
+// instead: every condition then runs at the given step and iterations.
+TEST(ValidateGenome, RefusesDrawnSettingsAndTakesRanges) {
+  TrialOptions o;
+  o.duration_s = 1.0;
+  TrialOptions fine = o;
+  fine.physics.time_step_s = 0.001;
+  try {
+    ValidateGenome(*Nao(), GenomeFile("walking.json"), fine, ConditionRanges{}, 2, 9);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("trial.physics.time_step_s"), std::string::npos)
+        << e.what();
+  }
+  ConditionRanges r;
+  r.time_steps_s = {0.001};
+  r.solver_iterations = {20};
+  const auto j = ValidateGenome(*Nao(), GenomeFile("walking.json"), o, r, 3, 9);
+  ASSERT_EQ(j["per_condition"].size(), 3u);
+  for (const auto& c : j["per_condition"]) {
+    EXPECT_EQ(c["condition"]["time_step_s"].get<double>(), 0.001);
+    EXPECT_EQ(c["condition"]["solver_iterations"].get<int>(), 20);
+  }
 }
 
 // Quantiles interpolate linearly.

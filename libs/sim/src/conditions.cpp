@@ -102,6 +102,53 @@ double AggregateFitness(const std::vector<double>& f, Aggregate how, double k) {
   return std::max(0.0, mean - k * std::sqrt(var));
 }
 
+ConditionRanges ConditionRangesFromJson(const nlohmann::json& rj, std::string_view path) {
+  const std::string rp(path);
+  RequireObjectWithKeys(
+      rj, rp,
+      {"time_steps_s", "solver_iterations", "foot_friction_min", "foot_friction_max", "mass_spread",
+       "servo_gain_spread", "push_max_n_s", "slope_max_deg", "engines"});
+  ConditionRanges r;
+  if (rj.contains("engines")) {
+    const auto& e = rj["engines"];
+    if (!e.is_array())
+      ThrowInvalid(JoinPath(rp, "engines") + ": expected an array of engine names");
+    for (std::size_t i = 0; i < e.size(); ++i) {
+      const std::string ep = JoinPath(rp, "engines") + "[" + std::to_string(i) + "]";
+      if (!e[i].is_string()) ThrowInvalid(ep + ": expected \"bullet\" or \"mujoco\"");
+      r.engines.push_back(EngineKindFromString(e[i].get<std::string>(), ep));
+    }
+  }
+  ReadOptionalNumberArray(rj, "time_steps_s", rp, r.time_steps_s);
+  ReadOptionalIntArray(rj, "solver_iterations", rp, r.solver_iterations);
+  ReadOptionalNumber(rj, "foot_friction_min", rp, r.foot_friction_min);
+  ReadOptionalNumber(rj, "foot_friction_max", rp, r.foot_friction_max);
+  ReadOptionalNumber(rj, "mass_spread", rp, r.mass_spread);
+  ReadOptionalNumber(rj, "servo_gain_spread", rp, r.servo_gain_spread);
+  ReadOptionalNumber(rj, "push_max_n_s", rp, r.push_max_n_s);
+  ReadOptionalNumber(rj, "slope_max_deg", rp, r.slope_max_deg);
+  Validate(r, rp);
+  return r;
+}
+
+std::vector<std::string> FieldsDrawnByConditions(const TrialOptions& o) {
+  const PhysicsOptions d;
+  const PhysicsOptions& p = o.physics;
+  std::vector<std::string> out;
+  auto check = [&](bool differs, const char* name) {
+    if (differs) out.push_back(std::string("physics.").append(name));
+  };
+  check(p.time_step_s != d.time_step_s, "time_step_s");
+  check(p.solver_iterations != d.solver_iterations, "solver_iterations");
+  check(p.foot_friction != d.foot_friction, "foot_friction");
+  check(p.body_mass_scale != d.body_mass_scale, "body_mass_scale");
+  check(p.push_impulse_n_s != d.push_impulse_n_s, "push_impulse_n_s");
+  check(p.push_direction_rad != d.push_direction_rad, "push_direction_rad");
+  check(p.push_time_s != d.push_time_s, "push_time_s");
+  check(p.slope_deg != d.slope_deg, "slope_deg");
+  return out;
+}
+
 RobustOptions RobustOptionsFromJson(const nlohmann::json& j, std::string_view path) {
   const std::string p(path);
   RequireObjectWithKeys(j, p, {"conditions", "aggregate", "k", "ranges"});
@@ -117,31 +164,7 @@ RobustOptions RobustOptionsFromJson(const nlohmann::json& j, std::string_view pa
   else ThrowInvalid(JoinPath(p, "aggregate") + ": \"" + how + "\" is not one of worst, mean_minus_k_std");
   ReadOptionalNumber(j, "k", p, r.k);
   if (!(r.k >= 0.0 && r.k <= 10.0)) ThrowInvalid(JoinPath(p, "k") + ": must be in [0, 10]");
-  if (j.contains("ranges")) {
-    const std::string rp = JoinPath(p, "ranges");
-    const auto& rj = j["ranges"];
-    RequireObjectWithKeys(rj, rp, {"time_steps_s", "solver_iterations", "foot_friction_min", "foot_friction_max",
-                                   "mass_spread", "servo_gain_spread", "push_max_n_s", "slope_max_deg", "engines"});
-    if (rj.contains("engines")) {
-      const auto& e = rj["engines"];
-      if (!e.is_array()) ThrowInvalid(JoinPath(rp, "engines") + ": expected an array of engine names");
-      r.ranges.engines.clear();
-      for (std::size_t i = 0; i < e.size(); ++i) {
-        const std::string ep = JoinPath(rp, "engines") + "[" + std::to_string(i) + "]";
-        if (!e[i].is_string()) ThrowInvalid(ep + ": expected \"bullet\" or \"mujoco\"");
-        r.ranges.engines.push_back(EngineKindFromString(e[i].get<std::string>(), ep));
-      }
-    }
-    ReadOptionalNumberArray(rj, "time_steps_s", rp, r.ranges.time_steps_s);
-    ReadOptionalIntArray(rj, "solver_iterations", rp, r.ranges.solver_iterations);
-    ReadOptionalNumber(rj, "foot_friction_min", rp, r.ranges.foot_friction_min);
-    ReadOptionalNumber(rj, "foot_friction_max", rp, r.ranges.foot_friction_max);
-    ReadOptionalNumber(rj, "mass_spread", rp, r.ranges.mass_spread);
-    ReadOptionalNumber(rj, "servo_gain_spread", rp, r.ranges.servo_gain_spread);
-    ReadOptionalNumber(rj, "push_max_n_s", rp, r.ranges.push_max_n_s);
-    ReadOptionalNumber(rj, "slope_max_deg", rp, r.ranges.slope_max_deg);
-  }
-  Validate(r.ranges, JoinPath(p, "ranges"));
+  if (j.contains("ranges")) r.ranges = ConditionRangesFromJson(j["ranges"], JoinPath(p, "ranges"));
   return r;
 }
 

@@ -50,10 +50,17 @@ std::uint64_t ConditionSeed(std::uint64_t seed, ConditionStream stream, int inde
 std::vector<Condition> SampleConditions(const ConditionRanges& ranges, int n, std::uint64_t seed,
                                         ConditionStream stream, int bodies, double duration_s);
 void Validate(const ConditionRanges& r, std::string_view path);
+// Ranges from a JSON object with the keys of an experiment's `robust.ranges`; a key left out
+// keeps its default. Throws InvalidArgument naming the path of the first bad value.
+ConditionRanges ConditionRangesFromJson(const nlohmann::json& j, std::string_view path);
 
 // The trial options of one condition: `base` with the condition's physics, servo and
 // perturbations (and no robust section).
 TrialOptions Apply(const TrialOptions& base, const Condition& c);
+// The fields of `o` that Apply replaces with each condition's own value and that `o` sets away
+// from their defaults, by their paths under "trial" (e.g. "physics.time_step_s"): settings a
+// user made that conditions would silently drop.
+std::vector<std::string> FieldsDrawnByConditions(const TrialOptions& o);
 nlohmann::json ToJson(const Condition& c);
 
 // How the fitness of the conditions becomes one number.
