@@ -262,5 +262,5 @@ TEST(ExperimentConfig, CommittedConfigurationsLoad) {
     EXPECT_FALSE(c.name.empty());
     ++n;
   }
-  EXPECT_GE(n, 8);  // demo, robust, robust-from-fast, transfer, transfer-fast, three straight-*
+  EXPECT_GE(n, 9);  // demo, robust, robust-from-fast, transfer, transfer-fast, three straight-*, converged
 }
