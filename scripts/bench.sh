@@ -5,8 +5,10 @@
 #   scripts/bench.sh                 trial throughput and speed, system throughput and scaling, a farm of
 #                                    32 workers, gateway latency (~20 min)
 #   scripts/bench.sh --learning      also the learning table (~30 min on 2 cores)
-#   scripts/bench.sh --robustness    also the validation table (~5 min)
+#   scripts/bench.sh --robustness    also the validation table, at the default physics and at the
+#                                    converged reference (~20 min on 2 cores)
 #   scripts/bench.sh --all           everything above
+#   scripts/bench.sh --robustness-only  only the validation table
 #   scripts/bench.sh --physics       only the before/after table of the physics in
 #                                    docs/simulator.md (~15 min on 2 cores)
 #   scripts/bench.sh --dashboard     only the dashboard's table in docs/dashboard.md (~3 min)
@@ -16,15 +18,16 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 EVOGAIT_PACKAGES+=(python3)
 
-learning=0 robustness=0 physics=0 dashboard=0
+learning=0 robustness=0 physics=0 dashboard=0 only_robustness=0
 for a in "$@"; do
   case "$a" in
     --learning) learning=1 ;;
     --robustness) robustness=1 ;;
+    --robustness-only) robustness=1 only_robustness=1 ;;
     --all) learning=1 robustness=1 ;;
     --physics) physics=1 ;;
     --dashboard) dashboard=1 ;;
-    *) echo "usage: scripts/bench.sh [--learning] [--robustness] [--all] | --physics | --dashboard" >&2; exit 2 ;;
+    *) echo "usage: scripts/bench.sh [--learning] [--robustness] [--all] | --robustness-only | --physics | --dashboard" >&2; exit 2 ;;
   esac
 done
 
@@ -102,27 +105,29 @@ if [ "$physics" = 1 ]; then
   exit 0
 fi
 
-log "trial throughput (trial_bench, 3 repetitions)"
-"$bin/trial_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
-  --benchmark_format=json --benchmark_min_time=1 > "$out/trial.json"
+if [ "$only_robustness" = 0 ]; then
+  log "trial throughput (trial_bench, 3 repetitions)"
+  "$bin/trial_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+    --benchmark_format=json --benchmark_min_time=1 > "$out/trial.json"
 
-log "trial speed against MuJoCo and the 0.5 ms reference (speed_bench)"
-"$bin/speed_bench" --rounds 5 --seeds 4 > "$out/speed.md"
-echo "CPU: $machine"
-cat "$out/speed.md"
+  log "trial speed against MuJoCo and the 0.5 ms reference (speed_bench)"
+  "$bin/speed_bench" --rounds 5 --seeds 4 > "$out/speed.md"
+  echo "CPU: $machine"
+  cat "$out/speed.md"
 
-log "whole system, GA scaling and gateway latency (system_bench)"
-"$bin/system_bench" --evaluations 200 --ga-generations 10 --ga-repetitions 5 --gateway-rows 100000 --requests 300 > "$out/system.md"
+  log "whole system, GA scaling and gateway latency (system_bench)"
+  "$bin/system_bench" --evaluations 200 --ga-generations 10 --ga-repetitions 5 --gateway-rows 100000 --requests 300 > "$out/system.md"
 
-log "a farm of 32 simulator processes (farm_bench.py, loopback and discovery server), one SQLite writer (store_bench)"
-{
-  python3 "$EVOGAIT_ROOT/scripts/farm_bench.py" --bin "$bin" --header --workers 32 --evaluations 2000
-  python3 "$EVOGAIT_ROOT/scripts/farm_bench.py" --bin "$bin" --workers 32 --evaluations 2000 --profile discovery-server
-  echo
-  echo "| writer | evaluations | rate |"
-  echo "|---|---|---|"
-  "$bin/store_bench" --rows 20000
-} > "$out/farm.md"
+  log "a farm of 32 simulator processes (farm_bench.py, loopback and discovery server), one SQLite writer (store_bench)"
+  {
+    python3 "$EVOGAIT_ROOT/scripts/farm_bench.py" --bin "$bin" --header --workers 32 --evaluations 2000
+    python3 "$EVOGAIT_ROOT/scripts/farm_bench.py" --bin "$bin" --workers 32 --evaluations 2000 --profile discovery-server
+    echo
+    echo "| writer | evaluations | rate |"
+    echo "|---|---|---|"
+    "$bin/store_bench" --rows 20000
+  } > "$out/farm.md"
+fi
 
 if [ "$learning" = 1 ]; then
   log "learning (learning_bench --budgets 500,2000 --seeds 3)"
@@ -130,10 +135,14 @@ if [ "$learning" = 1 ]; then
 fi
 
 if [ "$robustness" = 1 ]; then
-  log "robustness (evogait-sim validate --conditions 50 --seed 1000)"
-  for g in fast-shuffle robust walking; do
+  log "robustness (evogait-sim validate --conditions 50 --seed 1000, and at the reference physics, $(nproc) at a time)"
+  for g in fast-shuffle robust walking transfer transfer-fast cmaes-stepping; do
     "$bin/evogait-sim" validate --genome "$EVOGAIT_ROOT/config/genomes/$g.json" --conditions 50 --seed 1000 > "$out/validate-$g.json"
+    "$bin/evogait-sim" validate --genome "$EVOGAIT_ROOT/config/genomes/$g.json" --conditions 50 --seed 1000 \
+      --ranges "$EVOGAIT_ROOT/config/ranges/reference.json" > "$out/validate-$g-reference.json" &
+    while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n; done
   done
+  wait
 fi
 
 python3 "$EVOGAIT_ROOT/scripts/bench_tables.py" "$out" "$EVOGAIT_ROOT/docs/benchmarks.md"

@@ -101,17 +101,23 @@ def learning_table(path, machine):
 
 
 def robustness_table(out_dir, machine):
-    out = header(machine, "build/bin/evogait-sim validate --genome config/genomes/NAME.json --conditions 50 --seed 1000")
-    out += "| genome | nominal speed, m/s | survival | speed median, m/s | speed p10, m/s | lateral / distance, median | slip / speed, median |\n"
-    out += "|---|---|---|---|---|---|---|\n"
-    for name in ("fast-shuffle", "robust", "walking"):
-        p = os.path.join(out_dir, "validate-%s.json" % name)
-        if not os.path.exists(p):
-            continue
-        v = json.load(open(p))
-        out += "| `%s` | %.3f | %.0f %% | %.3f | %.3f | %.1f %% | %.2f |\n" % (
-            name, v["nominal"]["speed_mps"], 100 * v["survival_rate"], v["speed_mps"]["median"], v["speed_mps"]["p10"],
-            100 * v["lateral_deviation_per_distance"]["median"], v["foot_slip_per_speed"]["median"])
+    out = header(machine, "build/bin/evogait-sim validate --genome config/genomes/NAME.json --conditions 50 --seed 1000"
+                 " [--ranges config/ranges/reference.json]")
+    out += ("| genome | physics of the conditions | nominal speed, m/s | survival | speed median, m/s | speed p10, m/s "
+            "| lateral / distance, median | slip / speed, median |\n")
+    out += "|---|---|---|---|---|---|---|---|\n"
+    for name in ("fast-shuffle", "robust", "walking", "transfer", "transfer-fast", "cmaes-stepping"):
+        for suffix, physics in (("", "the default distribution"), ("-reference", "0.5 ms, 50 iterations")):
+            p = os.path.join(out_dir, "validate-%s%s.json" % (name, suffix))
+            if not os.path.exists(p):
+                continue
+            v = json.load(open(p))
+            # validate's nominal trial runs at the default physics: shown once, on the default row
+            nominal = "%.3f" % v["nominal"]["speed_mps"] if not suffix else "—"
+            out += "| `%s` | %s | %s | %.0f %% | %.3f | %.3f | %.1f %% | %.2f |\n" % (
+                name, physics, nominal, 100 * v["survival_rate"], v["speed_mps"]["median"],
+                v["speed_mps"]["p10"], 100 * v["lateral_deviation_per_distance"]["median"],
+                v["foot_slip_per_speed"]["median"])
     return out
 
 
