@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
     if (*config_opt) {
       const auto config = evogait::experiment::ExperimentConfigFromJson(
           evogait::ParseJson(ReadFile(config_path), "config " + config_path));
+      evogait::experiment::ValidateSubmission(config);
       id = store->CreateExperiment(config.name, config.algorithm, evogait::experiment::ToJson(config).dump(),
                                    static_cast<std::int64_t>(config.seed),
                                    evogait::experiment::PlannedEvaluations(config));

@@ -101,8 +101,7 @@ int main(int argc, char** argv) {
   validate->add_option("--seed", validate_seed, "seed of the validation conditions")->capture_default_str();
   validate->add_option("--options", validate_options,
                        "trial options JSON file (nominal settings; each condition draws the step, "
-                       "solver iterations, "
-                       "friction, masses, push and slope from --ranges)");
+                       "solver iterations, friction, masses, push and slope from --ranges)");
   validate->add_option("--ranges", validate_ranges,
                        "condition ranges JSON file, the keys of an experiment's robust.ranges "
                        "(default: its defaults)");

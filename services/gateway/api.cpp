@@ -246,6 +246,7 @@ struct Gateway::Impl {
   void SubmitExperiment(const httplib::Request& req, httplib::Response& res, const Args&) {
     const QueryParams q(req, {});
     const experiment::ExperimentConfig config = experiment::ExperimentConfigFromJson(JsonBody(req));
+    experiment::ValidateSubmission(config);
     std::int64_t id = 0;
     {
       auto s = pool.Acquire();

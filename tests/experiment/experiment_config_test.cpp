@@ -84,19 +84,31 @@ TEST(ExperimentConfig, ErrorsNameTheField) {
   EXPECT_EQ(ErrorOf(j), "seed: must be >= 0");
 }
 
-// With robust conditions, a trial setting that every condition replaces is refused by name; the
-// same setting without conditions is the trial's own.
+// A submission with robust conditions that sets a trial field every condition replaces is refused
+// by name; the same setting without conditions is the trial's own. A stored configuration still
+// parses, so that an experiment stored before the rule resumes as it was.
 TEST(ExperimentConfig, RobustConditionsRefuseSettingsTheyReplace) {
+  auto submit = [](const nlohmann::json& j) -> std::string {
+    try {
+      ValidateSubmission(ExperimentConfigFromJson(j));
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
+      return e.what();
+    }
+    return "";
+  };
   auto j = Demo();
   j["trial"]["physics"] = {{"foot_friction", 0.6}};
-  EXPECT_EQ(ErrorOf(j), "");
+  EXPECT_EQ(submit(j), "");
   j["robust"] = {{"conditions", 2}};
+  const std::string refused = submit(j);
   EXPECT_EQ(
-      ErrorOf(j).rfind("trial.physics.foot_friction: every robust condition sets its own value", 0),
+      refused.rfind("trial.physics.foot_friction: every robust condition sets its own value", 0),
       0u)
-      << ErrorOf(j);
+      << refused;
+  EXPECT_EQ(ErrorOf(j), "");                        // as stored: still loads
   j["trial"]["physics"] = {{"gravity_mps2", 9.0}};  // not drawn by a condition
-  EXPECT_EQ(ErrorOf(j), "");
+  EXPECT_EQ(submit(j), "");
 }
 
 // Limits protect the machine: population x generations is capped, and so is trial length.
@@ -259,6 +271,7 @@ TEST(ExperimentConfig, CommittedConfigurationsLoad) {
     evogait::experiment::ExperimentConfig c;
     ASSERT_NO_THROW(
         c = evogait::experiment::ExperimentConfigFromJson(nlohmann::json::parse(ss.str())));
+    EXPECT_NO_THROW(evogait::experiment::ValidateSubmission(c));
     EXPECT_FALSE(c.name.empty());
     ++n;
   }

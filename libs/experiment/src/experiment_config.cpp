@@ -114,19 +114,20 @@ void Validate(const ExperimentConfig& c) {
   }
   sim::Validate(c.trial);
   sim::Validate(c.robust.ranges, "robust.ranges");
-  if (c.robust.conditions > 0) {
-    const auto drawn = sim::FieldsDrawnByConditions(c.trial);
-    if (!drawn.empty())
-      ThrowInvalid(
-          "trial." + drawn.front() +
-          ": every robust condition sets its own value, so this setting would be ignored; set its "
-          "distribution in robust.ranges instead (docs/gait-quality.md)");
-  }
   if (c.robust.conditions * c.EvaluationsTotal() > 4 * kMaxEvaluations)
     ThrowInvalid("robust.conditions: " + std::to_string(c.robust.conditions * c.EvaluationsTotal()) +
                  " trials exceed the limit of " + std::to_string(4 * kMaxEvaluations));
   if (c.trial.duration_s > kMaxTrialDurationS)
     ThrowInvalid("trial.duration_s: at most " + std::to_string(static_cast<int>(kMaxTrialDurationS)) + " s per trial");
+}
+
+void ValidateSubmission(const ExperimentConfig& c) {
+  if (c.robust.conditions == 0) return;
+  const auto drawn = sim::FieldsDrawnByConditions(c.trial);
+  if (!drawn.empty())
+    ThrowInvalid("trial." + drawn.front() +
+                 ": every robust condition sets its own value, so this setting would be ignored; "
+                 "set its distribution in robust.ranges instead (docs/gait-quality.md)");
 }
 
 ExperimentConfig ExperimentConfigFromJson(const nlohmann::json& j) {

@@ -52,8 +52,7 @@ nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome,
   if (!drawn.empty())
     ThrowInvalid("trial." + drawn.front() +
                  ": every validation condition sets its own value, so this setting would be "
-                 "ignored; set its "
-                 "distribution in the condition ranges instead");
+                 "ignored; set its distribution in the condition ranges instead");
   const auto conditions = SampleConditions(ranges, n, seed, ConditionStream::kValidation,
                                            static_cast<int>(model.tree().bodies.size()), options.duration_s);
   std::vector<double> speed, lateral, lateral_ratio, slip, slip_ratio, flight, steps, step_length, cost, tilt_margin,

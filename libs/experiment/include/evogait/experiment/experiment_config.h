@@ -96,6 +96,10 @@ struct ExperimentConfig {
 // Parses and validates; throws Error(kInvalidArgument) naming the field.
 ExperimentConfig ExperimentConfigFromJson(const nlohmann::json& j);
 void Validate(const ExperimentConfig& c);
+// The checks for a configuration being submitted, beyond Validate: an experiment with robust
+// conditions may not set a trial field that every condition replaces (it would be ignored).
+// Stored experiments resume as they were, so a stored configuration is not held to these.
+void ValidateSubmission(const ExperimentConfig& c);
 nlohmann::json ToJson(const ExperimentConfig& c);
 
 // The Table I genome as a search space, with the configured genes fixed.
