@@ -94,6 +94,34 @@ TEST(SimCli, BadInputGivesOneLineErrors) {
                      "cannot open");
 }
 
+// validate --ranges sets the physics every condition runs at; a physics setting in --options
+// that the conditions would replace, or a bad ranges file, is a one-line error.
+TEST(SimCli, ValidateTakesRangesAndRefusesDrawnOptions) {
+  const std::string ranges =
+      WriteTemp("evogait-ranges.json", R"({"time_steps_s": [0.001], "solver_iterations": [20]})");
+  const RunResult r = RunCommand(Sim() + " validate --genome " + kGenomes +
+                                 "walking.json --conditions 2 --per-condition --ranges " + ranges);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["per_condition"].size(), 2u);
+  for (const auto& c : j["per_condition"]) {
+    EXPECT_EQ(c["condition"]["time_step_s"].get<double>(), 0.001);
+    EXPECT_EQ(c["condition"]["solver_iterations"].get<int>(), 20);
+  }
+  const std::string options =
+      WriteTemp("evogait-drawn.json", R"({"physics": {"solver_iterations": 50}})");
+  ExpectOneLineError(RunCommand(Sim() + " validate --genome " + kGenomes +
+                                "walking.json --conditions 2 --options " + options),
+                     "trial.physics.solver_iterations");
+  ExpectOneLineError(
+      RunCommand(Sim() + " validate --genome " + kGenomes + "walking.json --ranges " +
+                 WriteTemp("evogait-bad-ranges.json", R"({"mass_spread": 0.9})")),
+      "ranges.mass_spread");
+  ExpectOneLineError(RunCommand(Sim() + " validate --genome " + kGenomes +
+                                "walking.json --ranges /nonexistent.json"),
+                     "cannot open");
+}
+
 // Bad usage (an unknown flag or subcommand, a missing one, a bad value) exits 2 as well; --help 0.
 TEST(SimCli, BadUsageExitsTwo) {
   EXPECT_EQ(RunCommand(Sim() + " evaluate --genome " + kGenomes + "walking.json --frobnicate").exit_code, 2);
