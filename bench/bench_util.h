@@ -31,21 +31,27 @@ inline gait::Genome CommittedGenome(const std::string& name) {
 // Steps a fresh world of the options' engine through a trial's exact schedule (settle, then the
 // CPG's blended targets at the control rate) with nothing else: no indicators, fall check, sole
 // sampling, energy or recording. Returns the physics steps taken.
-inline long long StepControllerOnly(const gait::Genome& genome, const sim::TrialOptions& o) {
+inline long long StepControllerOnly(sim::Engine& world, const gait::Genome& genome,
+                                    const sim::TrialOptions& o) {
   const auto pattern = gait::MakePattern(genome);
-  auto world = sim::MakeEngine(o.engine, Nao(), o.physics, o.servo);
-  world->Place(gait::NeutralPosture());
+  world.Place(gait::NeutralPosture());
   const auto per_tick =
       static_cast<long long>(std::llround(1.0 / (o.servo.control_rate_hz * o.physics.time_step_s)));
   const auto settle = static_cast<long long>(std::llround(o.settle_s / o.physics.time_step_s));
-  for (long long i = 0; i < settle; ++i) world->Step();
+  for (long long i = 0; i < settle; ++i) world.Step();
   const auto ticks = static_cast<long long>(std::llround(o.duration_s * o.servo.control_rate_hz));
   for (long long k = 0; k < ticks; ++k) {
-    world->SetTargets(
+    world.SetTargets(
         gait::BlendedTargets(pattern, static_cast<double>(k) / o.servo.control_rate_hz, o.blend_s));
-    for (long long i = 0; i < per_tick; ++i) world->Step();
+    for (long long i = 0; i < per_tick; ++i) world.Step();
   }
   return settle + ticks * per_tick;
+}
+
+// The same in a fresh world of the options' engine.
+inline long long StepControllerOnly(const gait::Genome& genome, const sim::TrialOptions& o) {
+  auto world = sim::MakeEngine(o.engine, Nao(), o.physics, o.servo);
+  return StepControllerOnly(*world, genome, o);
 }
 
 }  // namespace evogait::bench

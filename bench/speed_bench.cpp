@@ -6,9 +6,11 @@
 //     perturbed by --noise-deg (trials are chaotic, so one trial's distance is a sample, not a
 //     value); the same for other steps and iteration counts, with their speed;
 //  3. the trial's own cost: stepping the same world with the same controller and nothing else,
-//     against the default trial, the trial recording its trajectory and the trial with a push.
+//     against the default trial, the trial recording its trajectory and the trial with a push;
+//  4. what the servos' constraint rows cost in Bullet, and the speed against MuJoCo that explicit
+//     servo torques would leave (an extrapolation by one set of rows).
 //   speed_bench [--rounds 5] [--seeds 4] [--noise-deg 0.2] [--threads 2] [--sections
-//   speed,accuracy,overhead]
+//   speed,accuracy,overhead,motor-rows]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -24,6 +26,7 @@
 #include "evogait/gait/cpg.h"
 #include "evogait/gait/genome.h"
 #include "evogait/sim/engine.h"
+#include "evogait/sim/physics_world.h"
 #include "evogait/sim/trial.h"
 
 using namespace evogait;
@@ -291,6 +294,62 @@ void OverheadSection(const std::string& gait_name, int rounds) {
   std::cout << "\n";
 }
 
+// What the servos' constraint rows cost: the controller alone in Bullet with its own motor rows,
+// and with one more set of motor rows whose bound is negligible (the same motion, the solver's
+// work of that many more rows), against MuJoCo's controller alone in the same rounds. Removing
+// the servo rows altogether (explicit motor torques, as the MuJoCo backend computes them) would
+// save what one set costs, so "without servo rows" extrapolates by one set the other way.
+void MotorRowsSection(const std::vector<std::string>& gaits, int rounds) {
+  const sim::TrialOptions o;
+  sim::TrialOptions mj = o;
+  mj.engine = sim::EngineKind::kMujoco;
+  std::cout
+      << "### What the servo rows cost\n\n"
+      << "The controller alone (the trial's schedule, nothing else) at the default setting, "
+      << rounds
+      << " interleaved rounds, medians: Bullet as it is; Bullet with one more motor row on "
+         "every joint, bounded to 1e-9 N·s "
+      << "(the same motion; the distance column shows it); and MuJoCo. \"Without servo rows\" "
+         "extrapolates the cost of one set of rows the other way: what Bullet would step "
+         "with the servos as explicit torques.\n\n"
+      << "| gait | Bullet: steps/s | + one set of rows | share of a step in the servo rows | "
+         "distance, + rows / as is | MuJoCo: steps/s | Bullet / MuJoCo | **without servo rows "
+         "/ MuJoCo** (extrapolated) |\n"
+      << "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& name : gaits) {
+    const auto g = CommittedGenome(name);
+    std::vector<double> base, extra, mujoco;
+    double x_base = 0.0, x_extra = 0.0;
+    for (int r = 0; r < rounds; ++r) {
+      {
+        sim::PhysicsWorld w(Nao(), o.physics, o.servo);
+        const double t0 = Now();
+        const long long n = bench::StepControllerOnly(w, g, o);
+        base.push_back(static_cast<double>(n) / (Now() - t0));
+        x_base = w.TorsoPose().translation().x();
+      }
+      {
+        sim::PhysicsWorld w(Nao(), o.physics, o.servo);
+        w.AddProbeMotorRows(1);
+        const double t0 = Now();
+        const long long n = bench::StepControllerOnly(w, g, o);
+        extra.push_back(static_cast<double>(n) / (Now() - t0));
+        x_extra = w.TorsoPose().translation().x();
+      }
+      mujoco.push_back(ControllerOnly(g, mj));
+    }
+    const double t_base = 1.0 / Median(base), t_extra = 1.0 / Median(extra),
+                 t_mj = 1.0 / Median(mujoco);
+    const double t_none = 2.0 * t_base - t_extra;
+    std::cout << "| " << name << " | " << Kilo(Median(base)) << " | " << Kilo(Median(extra))
+              << " | " << Fixed(100.0 * (t_extra - t_base) / t_base, 0) << " % | "
+              << (std::fabs(x_base) > 0.05 ? Fixed(x_extra / x_base, 4) : std::string("—")) << " | "
+              << Kilo(Median(mujoco)) << " | " << Fixed(t_mj / t_base, 2) << " | **"
+              << (t_none > 0.0 ? Fixed(t_mj / t_none, 2) : std::string("—")) << "** |\n";
+  }
+  std::cout << "\n";
+}
+
 std::vector<std::string> Split(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);
@@ -310,7 +369,7 @@ int main(int argc, char** argv) {
   std::string gaits = "walking,robust,transfer,transfer-fast";
   std::string accuracy_gaits =
       "walking,robust,transfer,transfer-fast,cmaes-stepping,fast-shuffle,standing";
-  std::string sections = "speed,accuracy,overhead";
+  std::string sections = "speed,accuracy,overhead,motor-rows";
   app.add_option("--rounds", rounds, "interleaved timing rounds")->check(CLI::Range(1, 100));
   app.add_option("--seeds", seeds, "noisy start postures per gait and setting")
       ->check(CLI::Range(1, 100));
@@ -320,7 +379,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64));
   app.add_option("--gaits", gaits, "committed gaits timed against MuJoCo");
   app.add_option("--accuracy-gaits", accuracy_gaits, "committed gaits compared with the reference");
-  app.add_option("--sections", sections, "speed, accuracy, overhead");
+  app.add_option("--sections", sections, "speed, accuracy, overhead, motor-rows");
   CLI11_PARSE(app, argc, argv);
   try {
     for (const auto& s : Split(sections)) {
@@ -330,8 +389,11 @@ int main(int argc, char** argv) {
         AccuracySection(Split(accuracy_gaits), seeds, noise_deg, threads, rounds);
       } else if (s == "overhead") {
         OverheadSection(Split(gaits).front(), rounds);
+      } else if (s == "motor-rows") {
+        MotorRowsSection(Split(gaits), rounds);
       } else {
-        std::cerr << "speed_bench: unknown section '" << s << "' (speed, accuracy, overhead)\n";
+        std::cerr << "speed_bench: unknown section '" << s
+                  << "' (speed, accuracy, overhead, motor-rows)\n";
         return 2;
       }
       std::cout.flush();

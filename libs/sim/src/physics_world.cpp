@@ -69,6 +69,7 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // index = body - 1
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> stops;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> probes;  // AddProbeMotorRows
   std::vector<Eigen::Isometry3d> com_in_body;  // principal COM frame in each body's frame
   std::vector<double> targets;                 // index = body
   btVector3 torso_force{0, 0, 0};
@@ -80,6 +81,7 @@ struct PhysicsWorld::Impl {
 
   ~Impl() {
     for (auto& motor : motors) world.removeMultiBodyConstraint(motor.get());
+    for (auto& probe : probes) world.removeMultiBodyConstraint(probe.get());
     for (auto& stop : stops) world.removeMultiBodyConstraint(stop.get());
     for (auto& c : colliders) world.removeCollisionObject(c.get());
     if (body) world.removeMultiBody(body.get());
@@ -240,6 +242,20 @@ PhysicsWorld::PhysicsWorld(const SimModel& model, const PhysicsOptions& physics,
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
+
+void PhysicsWorld::AddProbeMotorRows(int sets) {
+  auto& im = *impl_;
+  // Bullet skips a motor whose bound is exactly 0, so the bound is tiny instead.
+  constexpr double kProbeImpulseNS = 1e-9;
+  for (int k = 0; k < sets; ++k) {
+    for (std::size_t i = 0; i < im.motors.size(); ++i) {
+      auto probe = std::make_unique<btMultiBodyJointMotor>(im.body.get(), static_cast<int>(i),
+                                                           btScalar(0), btScalar(kProbeImpulseNS));
+      im.world.addMultiBodyConstraint(probe.get());
+      im.probes.push_back(std::move(probe));
+    }
+  }
+}
 
 void PhysicsWorld::Place(const gait::LegTargets& posture_rad) {
   auto& im = *impl_;

@@ -44,6 +44,11 @@ class PhysicsWorld : public Engine {
   Eigen::Vector3d TorsoLinearVelocity() const override;
   Eigen::Vector3d TorsoAngularVelocity() const override;
 
+  // For benchmarks: `sets` more motor rows on every joint, each bounded to 1e-9 N·s, so that
+  // the solver does the work of that many more servo rows while the motion stays that of the
+  // servos (speed_bench's "motor rows" section measures what the servo rows cost).
+  void AddProbeMotorRows(int sets);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
