@@ -309,7 +309,7 @@ void MotorRowsSection(const std::vector<std::string>& gaits, int rounds) {
       << rounds
       << " interleaved rounds, medians: Bullet as it is; Bullet with one more motor row on "
          "every joint, bounded to 1e-9 N·s "
-      << "(the same motion; the distance column shows it); and MuJoCo. \"Without servo rows\" "
+      << "(nearly the same motion: the distance column compares the two); and MuJoCo. \"Without servo rows\" "
          "extrapolates the cost of one set of rows the other way: what Bullet would step "
          "with the servos as explicit torques.\n\n"
       << "| gait | Bullet: steps/s | + one set of rows | share of a step in the servo rows | "
