@@ -811,6 +811,9 @@ TEST_F(GatewayTest, BadInputsAreRejectedWithoutChanges) {
   bad_gene_config["initial_genomes"][0]["swing_amplitude"] = 150;
   json bad_trial = SmallExperiment();
   bad_trial["trial"]["duration_s"] = 61;
+  json dropped_setting = SmallExperiment();  // a setting every robust condition would replace
+  dropped_setting["robust"] = {{"conditions", 2}};
+  dropped_setting["trial"]["physics"] = {{"solver_iterations", 50}};
   json bad_gene = WalkingGenome();
   bad_gene["frequency_hz"] = 9;
   json missing_gene = WalkingGenome();
@@ -836,6 +839,8 @@ TEST_F(GatewayTest, BadInputsAreRejectedWithoutChanges) {
        "swing_amplitude"},
       {"POST", "/api/v1/experiments", bad_trial.dump(), "application/json", 400,
        "trial.duration_s"},
+      {"POST", "/api/v1/experiments", dropped_setting.dump(), "application/json", 400,
+       "trial.physics.solver_iterations: every robust condition sets its own value"},
       {"POST", "/api/v1/experiments", SmallExperiment().dump(), "text/plain", 415, "Content-Type"},
       {"POST", "/api/v1/experiments", SmallExperiment().dump(), "application/x-www-form-urlencoded",
        415, "Content-Type"},
