@@ -69,9 +69,10 @@ int main(int argc, char** argv) {
     auto store = evogait::store::Store::Open(db_path);
     std::int64_t id = resume_id;
     if (*config_opt) {
-      const auto config = evogait::experiment::ExperimentConfigFromJson(
-          evogait::ParseJson(ReadFile(config_path), "config " + config_path));
-      evogait::experiment::ValidateSubmission(config);
+      const auto submitted = evogait::ParseJson(ReadFile(config_path), "config " + config_path);
+      const auto config = evogait::experiment::ExperimentConfigFromJson(submitted);
+      for (const auto& note : evogait::experiment::SubmissionNotes(submitted, config))
+        std::cerr << "evogait-evolve: note: " << note << "\n";
       id = store->CreateExperiment(config.name, config.algorithm, evogait::experiment::ToJson(config).dump(),
                                    static_cast<std::int64_t>(config.seed),
                                    evogait::experiment::PlannedEvaluations(config));

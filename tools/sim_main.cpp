@@ -99,9 +99,10 @@ int main(int argc, char** argv) {
   validate->add_option("--genome", validate_genome, "genome JSON file")->required();
   validate->add_option("--conditions", validate_conditions, "number of conditions")->check(CLI::Range(1, 1000))->capture_default_str();
   validate->add_option("--seed", validate_seed, "seed of the validation conditions")->capture_default_str();
-  validate->add_option("--options", validate_options,
-                       "trial options JSON file (nominal settings; each condition draws the step, "
-                       "solver iterations, friction, masses, push and slope from --ranges)");
+  validate->add_option(
+      "--options", validate_options,
+      "trial options JSON file (the nominal trial's settings; each condition draws "
+      "its step, solver iterations, friction, masses, push and slope from --ranges)");
   validate->add_option("--ranges", validate_ranges,
                        "condition ranges JSON file, the keys of an experiment's robust.ranges "
                        "(default: its defaults)");
@@ -183,12 +184,29 @@ int main(int argc, char** argv) {
       evogait::sim::TrialOptions options = LoadOptions(validate_options);
       if (validate_seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
       options.engine = evogait::sim::EngineKindFromString(validate_engine, "--engine");
-      const auto ranges = validate_ranges.empty()
-                              ? evogait::sim::ConditionRanges{}
-                              : evogait::sim::ConditionRangesFromJson(
-                                    evogait::ParseJson(ReadFile(validate_ranges, "ranges"),
-                                                       "ranges " + validate_ranges),
-                                    "ranges");
+      evogait::sim::ConditionRanges ranges;
+      if (!validate_ranges.empty()) {
+        const auto j =
+            evogait::ParseJson(ReadFile(validate_ranges, "ranges"), "ranges " + validate_ranges);
+        try {
+          ranges = evogait::sim::ConditionRangesFromJson(j, "ranges");
+        } catch (const Error& e) {
+          throw Error(e.code(), "ranges " + validate_ranges + ": " + e.what());
+        }
+      }
+      // What every condition sets for itself, an --options file or --engine decides for the
+      // nominal trial only: say so rather than drop it silently.
+      if (!validate_options.empty()) {
+        const auto j = evogait::ParseJson(ReadFile(validate_options, "options"),
+                                          "options " + validate_options);
+        for (const auto& field : evogait::sim::SettingsConditionsReplace(j, ranges))
+          std::cerr << "evogait-sim: note: every condition sets trial." << field
+                    << " (--ranges); --options sets it for the nominal trial only\n";
+      }
+      if (validate->count("--engine") > 0 && !ranges.engines.empty())
+        std::cerr << "evogait-sim: note: the conditions run in the engines of --ranges; --engine "
+                     "sets the nominal "
+                     "trial's only\n";
       auto report =
           evogait::sim::ValidateGenome(*model, genome, options, ranges, validate_conditions,
                                        static_cast<std::uint64_t>(validate_seed));

@@ -245,8 +245,8 @@ struct Gateway::Impl {
 
   void SubmitExperiment(const httplib::Request& req, httplib::Response& res, const Args&) {
     const QueryParams q(req, {});
-    const experiment::ExperimentConfig config = experiment::ExperimentConfigFromJson(JsonBody(req));
-    experiment::ValidateSubmission(config);
+    const nlohmann::json body = JsonBody(req);
+    const experiment::ExperimentConfig config = experiment::ExperimentConfigFromJson(body);
     std::int64_t id = 0;
     {
       auto s = pool.Acquire();
@@ -261,8 +261,12 @@ struct Gateway::Impl {
     }
     const std::string location = "/api/v1/experiments/" + std::to_string(id);
     res.set_header("Location", location);
-    SendJson(res, 201,
-             {{"id", id}, {"status", store::ToString(store::ExperimentStatus::kQueued)}, {"location", location}});
+    nlohmann::json answer = {{"id", id},
+                             {"status", store::ToString(store::ExperimentStatus::kQueued)},
+                             {"location", location}};
+    if (const auto notes = experiment::SubmissionNotes(body, config); !notes.empty())
+      answer["notes"] = notes;
+    SendJson(res, 201, answer);
   }
 
   void GetExperiment(const httplib::Request& req, httplib::Response& res, const Args& args) {

@@ -84,31 +84,22 @@ TEST(ExperimentConfig, ErrorsNameTheField) {
   EXPECT_EQ(ErrorOf(j), "seed: must be >= 0");
 }
 
-// A submission with robust conditions that sets a trial field every condition replaces is refused
-// by name; the same setting without conditions is the trial's own. A stored configuration still
-// parses, so that an experiment stored before the rule resumes as it was.
-TEST(ExperimentConfig, RobustConditionsRefuseSettingsTheyReplace) {
-  auto submit = [](const nlohmann::json& j) -> std::string {
-    try {
-      ValidateSubmission(ExperimentConfigFromJson(j));
-    } catch (const Error& e) {
-      EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
-      return e.what();
-    }
-    return "";
-  };
+// A submission with robust conditions that writes a trial setting every condition replaces gets a
+// note naming it (it decides only the nominal trial); without conditions, or for a setting no
+// condition draws, there is nothing to say. Either way the configuration is valid.
+TEST(ExperimentConfig, NotesNameSettingsThatRobustConditionsReplace) {
   auto j = Demo();
-  j["trial"]["physics"] = {{"foot_friction", 0.6}};
-  EXPECT_EQ(submit(j), "");
+  j["trial"]["physics"] = {{"foot_friction", 0.6}, {"hard_stops", true}};
+  EXPECT_TRUE(SubmissionNotes(j, ExperimentConfigFromJson(j)).empty());
   j["robust"] = {{"conditions", 2}};
-  const std::string refused = submit(j);
+  const auto notes = SubmissionNotes(j, ExperimentConfigFromJson(j));
+  ASSERT_EQ(notes.size(), 1u);
   EXPECT_EQ(
-      refused.rfind("trial.physics.foot_friction: every robust condition sets its own value", 0),
+      notes[0].rfind("trial.physics.foot_friction: every robust condition sets its own value", 0),
       0u)
-      << refused;
-  EXPECT_EQ(ErrorOf(j), "");                        // as stored: still loads
-  j["trial"]["physics"] = {{"gravity_mps2", 9.0}};  // not drawn by a condition
-  EXPECT_EQ(submit(j), "");
+      << notes[0];
+  j["trial"]["physics"] = {{"gravity_mps2", 9.0}};
+  EXPECT_TRUE(SubmissionNotes(j, ExperimentConfigFromJson(j)).empty());
 }
 
 // Limits protect the machine: population x generations is capped, and so is trial length.
@@ -271,7 +262,8 @@ TEST(ExperimentConfig, CommittedConfigurationsLoad) {
     evogait::experiment::ExperimentConfig c;
     ASSERT_NO_THROW(
         c = evogait::experiment::ExperimentConfigFromJson(nlohmann::json::parse(ss.str())));
-    EXPECT_NO_THROW(evogait::experiment::ValidateSubmission(c));
+    // and none of them sets a trial field that its robust conditions would replace
+    EXPECT_TRUE(evogait::experiment::SubmissionNotes(nlohmann::json::parse(ss.str()), c).empty());
     EXPECT_FALSE(c.name.empty());
     ++n;
   }

@@ -323,6 +323,24 @@ TEST_F(GatewayTest, SubmitStoresAQueuedExperiment) {
             experiment::ToJson(experiment::ExperimentConfigFromJson(SmallExperiment("walker"))));
 }
 
+// A submission whose trial sets what every robust condition replaces is stored as given, and its
+// answer carries a note that names the setting; a plain one has no notes.
+TEST_F(GatewayTest, SubmitNotesSettingsThatRobustConditionsReplace) {
+  EXPECT_FALSE(Post("/api/v1/experiments", SmallExperiment()).Json().contains("notes"));
+  json config = SmallExperiment();
+  config["robust"] = {{"conditions", 2}};
+  config["trial"]["physics"] = {{"solver_iterations", 50}};
+  const auto r = Post("/api/v1/experiments", config);
+  ASSERT_EQ(r.status, 201) << r.body;
+  const json j = r.Json();
+  ASSERT_EQ(j["notes"].size(), 1u) << r.body;
+  EXPECT_EQ(j["notes"][0].get<std::string>().rfind(
+                "trial.physics.solver_iterations: every robust condition", 0),
+            0u);
+  const json stored = json::parse(Db()->GetExperiment(j["id"].get<std::int64_t>())->config_json);
+  EXPECT_EQ(stored["trial"]["physics"]["solver_iterations"], 50);
+}
+
 // The list is newest first, filters by status and pages with limit and offset.
 TEST_F(GatewayTest, ListFiltersAndPages) {
   std::vector<std::int64_t> ids;
@@ -811,9 +829,6 @@ TEST_F(GatewayTest, BadInputsAreRejectedWithoutChanges) {
   bad_gene_config["initial_genomes"][0]["swing_amplitude"] = 150;
   json bad_trial = SmallExperiment();
   bad_trial["trial"]["duration_s"] = 61;
-  json dropped_setting = SmallExperiment();  // a setting every robust condition would replace
-  dropped_setting["robust"] = {{"conditions", 2}};
-  dropped_setting["trial"]["physics"] = {{"solver_iterations", 50}};
   json bad_gene = WalkingGenome();
   bad_gene["frequency_hz"] = 9;
   json missing_gene = WalkingGenome();
@@ -839,8 +854,6 @@ TEST_F(GatewayTest, BadInputsAreRejectedWithoutChanges) {
        "swing_amplitude"},
       {"POST", "/api/v1/experiments", bad_trial.dump(), "application/json", 400,
        "trial.duration_s"},
-      {"POST", "/api/v1/experiments", dropped_setting.dump(), "application/json", 400,
-       "trial.physics.solver_iterations: every robust condition sets its own value"},
       {"POST", "/api/v1/experiments", SmallExperiment().dump(), "text/plain", 415, "Content-Type"},
       {"POST", "/api/v1/experiments", SmallExperiment().dump(), "application/x-www-form-urlencoded",
        415, "Content-Type"},

@@ -96,6 +96,24 @@ TEST(EvolveCli, RunsAndSummarises) {
   EXPECT_EQ(nlohmann::json::parse(replay.out)["distance_m"], j["best"]["indicators"]["distance_m"]);
 }
 
+// A robust configuration that also sets what every condition replaces runs as given, with a note
+// on stderr naming the setting.
+TEST(EvolveCli, NotesSettingsThatRobustConditionsReplace) {
+  TempFiles tmp;
+  const auto cfg =
+      tmp.Write("robust.json", R"({"name": "r", "algorithm": "random", "population_size": 2,
+    "generations": 1, "seed": 3, "trial": {"duration_s": 0.5, "physics": {"foot_friction": 0.6}},
+    "robust": {"conditions": 2}})");
+  const auto r =
+      RunCommand(Evolve() + " --config " + cfg + " --db " + tmp.Path("r.sqlite") + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(
+      r.err.find("note: trial.physics.foot_friction: every robust condition sets its own value"),
+      std::string::npos)
+      << r.err;
+  EXPECT_EQ(LastLine(r.out)["status"], "completed");
+}
+
 // Killed with SIGKILL twice mid-run and resumed, the experiment stores every evaluation once
 // and ends with the same best genome and fitness as an uninterrupted run.
 TEST(EvolveCli, ResumeAfterKillNineEqualsUninterrupted) {

@@ -94,29 +94,35 @@ TEST(SimCli, BadInputGivesOneLineErrors) {
                      "cannot open");
 }
 
-// validate --ranges sets the physics every condition runs at; a physics setting in --options
-// that the conditions would replace, or a bad ranges file, is a one-line error.
-TEST(SimCli, ValidateTakesRangesAndRefusesDrawnOptions) {
+// validate --ranges sets the physics every condition runs at. An --options setting that the
+// conditions replace decides the nominal trial only, and a note on stderr says so; a bad ranges
+// file is a one-line error that names the file and the field.
+TEST(SimCli, ValidateTakesRangesAndNotesReplacedOptions) {
   const std::string ranges =
       WriteTemp("evogait-ranges.json", R"({"time_steps_s": [0.001], "solver_iterations": [20]})");
+  const std::string options =
+      WriteTemp("evogait-drawn.json", R"({"physics": {"solver_iterations": 50}})");
   const RunResult r = RunCommand(Sim() + " validate --genome " + kGenomes +
-                                 "walking.json --conditions 2 --per-condition --ranges " + ranges);
+                                 "walking.json --conditions 2 --per-condition --ranges " + ranges +
+                                 " --options " + options);
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("note: every condition sets trial.physics.solver_iterations"),
+            std::string::npos)
+      << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["per_condition"].size(), 2u);
   for (const auto& c : j["per_condition"]) {
     EXPECT_EQ(c["condition"]["time_step_s"].get<double>(), 0.001);
     EXPECT_EQ(c["condition"]["solver_iterations"].get<int>(), 20);
   }
-  const std::string options =
-      WriteTemp("evogait-drawn.json", R"({"physics": {"solver_iterations": 50}})");
-  ExpectOneLineError(RunCommand(Sim() + " validate --genome " + kGenomes +
-                                "walking.json --conditions 2 --options " + options),
-                     "trial.physics.solver_iterations");
+  const RunResult plain =
+      RunCommand(Sim() + " validate --genome " + kGenomes + "walking.json --conditions 1");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_TRUE(plain.err.empty()) << plain.err;
+  const std::string bad = WriteTemp("evogait-bad-ranges.json", R"({"mass_spread": 0.9})");
   ExpectOneLineError(
-      RunCommand(Sim() + " validate --genome " + kGenomes + "walking.json --ranges " +
-                 WriteTemp("evogait-bad-ranges.json", R"({"mass_spread": 0.9})")),
-      "ranges.mass_spread");
+      RunCommand(Sim() + " validate --genome " + kGenomes + "walking.json --ranges " + bad),
+      bad + ": ranges.mass_spread");
   ExpectOneLineError(RunCommand(Sim() + " validate --genome " + kGenomes +
                                 "walking.json --ranges /nonexistent.json"),
                      "cannot open");

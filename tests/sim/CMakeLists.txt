@@ -1,6 +1,7 @@
 evogait_add_test(sim_tests
   SOURCES options_test.cpp indicators_test.cpp fitness_test.cpp sim_model_test.cpp
           physics_world_test.cpp servo_test.cpp engine_test.cpp trial_test.cpp trial_json_test.cpp robust_test.cpp
+          conditions_test.cpp
   LIBS evogait_sim)
 
 # Every output of the indicators, so it links the store, the DDS types and the gateway's views.

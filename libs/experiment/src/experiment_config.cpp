@@ -121,13 +121,17 @@ void Validate(const ExperimentConfig& c) {
     ThrowInvalid("trial.duration_s: at most " + std::to_string(static_cast<int>(kMaxTrialDurationS)) + " s per trial");
 }
 
-void ValidateSubmission(const ExperimentConfig& c) {
-  if (c.robust.conditions == 0) return;
-  const auto drawn = sim::FieldsDrawnByConditions(c.trial);
-  if (!drawn.empty())
-    ThrowInvalid("trial." + drawn.front() +
-                 ": every robust condition sets its own value, so this setting would be ignored; "
-                 "set its distribution in robust.ranges instead (docs/gait-quality.md)");
+std::vector<std::string> SubmissionNotes(const nlohmann::json& submitted,
+                                         const ExperimentConfig& c) {
+  std::vector<std::string> notes;
+  if (c.robust.conditions == 0 || !submitted.is_object() || !submitted.contains("trial"))
+    return notes;
+  for (const auto& field : sim::SettingsConditionsReplace(submitted["trial"], c.robust.ranges))
+    notes.push_back(
+        "trial." + field +
+        ": every robust condition sets its own value (robust.ranges), so this setting decides only "
+        "the nominal trial (crosschecks, replays)");
+  return notes;
 }
 
 ExperimentConfig ExperimentConfigFromJson(const nlohmann::json& j) {

@@ -131,21 +131,15 @@ ConditionRanges ConditionRangesFromJson(const nlohmann::json& rj, std::string_vi
   return r;
 }
 
-std::vector<std::string> FieldsDrawnByConditions(const TrialOptions& o) {
-  const PhysicsOptions d;
-  const PhysicsOptions& p = o.physics;
+std::vector<std::string> SettingsConditionsReplace(const nlohmann::json& trial,
+                                                   const ConditionRanges& r) {
   std::vector<std::string> out;
-  auto check = [&](bool differs, const char* name) {
-    if (differs) out.push_back(std::string("physics.").append(name));
-  };
-  check(p.time_step_s != d.time_step_s, "time_step_s");
-  check(p.solver_iterations != d.solver_iterations, "solver_iterations");
-  check(p.foot_friction != d.foot_friction, "foot_friction");
-  check(p.body_mass_scale != d.body_mass_scale, "body_mass_scale");
-  check(p.push_impulse_n_s != d.push_impulse_n_s, "push_impulse_n_s");
-  check(p.push_direction_rad != d.push_direction_rad, "push_direction_rad");
-  check(p.push_time_s != d.push_time_s, "push_time_s");
-  check(p.slope_deg != d.slope_deg, "slope_deg");
+  if (!trial.is_object()) return out;
+  if (!r.engines.empty() && trial.contains("engine")) out.push_back("engine");
+  if (!trial.contains("physics") || !trial["physics"].is_object()) return out;
+  for (const char* key : {"time_step_s", "solver_iterations", "foot_friction", "body_mass_scale",
+                          "push_impulse_n_s", "push_direction_rad", "push_time_s", "slope_deg"})
+    if (trial["physics"].contains(key)) out.push_back(std::string("physics.").append(key));
   return out;
 }
 

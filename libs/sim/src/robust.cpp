@@ -48,11 +48,6 @@ nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome,
                               const ConditionRanges& ranges, int n, std::uint64_t seed) {
   Validate(ranges, "ranges");
   if (n < 1 || n > 1000) ThrowInvalid("conditions: must be in [1, 1000]");
-  const auto drawn = FieldsDrawnByConditions(options);
-  if (!drawn.empty())
-    ThrowInvalid("trial." + drawn.front() +
-                 ": every validation condition sets its own value, so this setting would be "
-                 "ignored; set its distribution in the condition ranges instead");
   const auto conditions = SampleConditions(ranges, n, seed, ConditionStream::kValidation,
                                            static_cast<int>(model.tree().bodies.size()), options.duration_s);
   std::vector<double> speed, lateral, lateral_ratio, slip, slip_ratio, flight, steps, step_length, cost, tilt_margin,

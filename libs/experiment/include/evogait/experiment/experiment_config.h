@@ -96,10 +96,11 @@ struct ExperimentConfig {
 // Parses and validates; throws Error(kInvalidArgument) naming the field.
 ExperimentConfig ExperimentConfigFromJson(const nlohmann::json& j);
 void Validate(const ExperimentConfig& c);
-// The checks for a configuration being submitted, beyond Validate: an experiment with robust
-// conditions may not set a trial field that every condition replaces (it would be ignored).
-// Stored experiments resume as they were, so a stored configuration is not held to these.
-void ValidateSubmission(const ExperimentConfig& c);
+// Notes on a submitted configuration (the JSON as given, and its parsed form), one sentence each:
+// a trial.physics (or trial.engine) setting that every robust condition replaces decides only the
+// nominal trial (crosschecks, replays). Empty when there is nothing to say.
+std::vector<std::string> SubmissionNotes(const nlohmann::json& submitted,
+                                         const ExperimentConfig& c);
 nlohmann::json ToJson(const ExperimentConfig& c);
 
 // The Table I genome as a search space, with the configured genes fixed.

@@ -57,10 +57,11 @@ ConditionRanges ConditionRangesFromJson(const nlohmann::json& j, std::string_vie
 // The trial options of one condition: `base` with the condition's physics, servo and
 // perturbations (and no robust section).
 TrialOptions Apply(const TrialOptions& base, const Condition& c);
-// The fields of `o` that Apply replaces with each condition's own value and that `o` sets away
-// from their defaults, by their paths under "trial" (e.g. "physics.time_step_s"): settings a
-// user made that conditions would silently drop.
-std::vector<std::string> FieldsDrawnByConditions(const TrialOptions& o);
+// The settings written in trial options JSON `trial` that Apply replaces with each condition's
+// own value, by their paths under "trial" (e.g. "physics.time_step_s"; "engine" when the ranges
+// name engines): what such a setting still decides is the nominal trial alone.
+std::vector<std::string> SettingsConditionsReplace(const nlohmann::json& trial,
+                                                   const ConditionRanges& r);
 nlohmann::json ToJson(const Condition& c);
 
 // How the fitness of the conditions becomes one number.
