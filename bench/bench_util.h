@@ -28,9 +28,10 @@ inline gait::Genome CommittedGenome(const std::string& name) {
   return gait::GenomeFromJson(ParseJson(ss.str(), path));
 }
 
-// Steps a fresh world of the options' engine through a trial's exact schedule (settle, then the
-// CPG's blended targets at the control rate) with nothing else: no indicators, fall check, sole
-// sampling, energy or recording. Returns the physics steps taken.
+// Places `world` and steps it through a trial's exact schedule (settle, then the CPG's blended
+// targets at the control rate) with nothing else: no indicators, fall check, sole sampling,
+// energy or recording. `o` gives the schedule and must hold the physics and servo the world was
+// built with. Returns the physics steps taken.
 inline long long StepControllerOnly(sim::Engine& world, const gait::Genome& genome,
                                     const sim::TrialOptions& o) {
   const auto pattern = gait::MakePattern(genome);

@@ -43,6 +43,21 @@ machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(da
 log "machine: $machine"
 echo "$machine" > "$out/machine.txt"
 
+# A pool of background jobs, $(nproc) at a time: `pool_run CMD... > FILE` starts one (waiting for a
+# free slot first), `pool_wait` waits for all of them and fails if any failed.
+pool_pids=()
+pool_run() {
+  while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do sleep 0.2; done
+  "$@" &
+  pool_pids+=($!)
+}
+pool_wait() {
+  local failed=0 p
+  for p in "${pool_pids[@]}"; do wait "$p" || failed=1; done
+  pool_pids=()
+  if [ "$failed" != 0 ]; then echo "bench.sh: a benchmark job failed (raw output in $out)" >&2; exit 1; fi
+}
+
 if [ "$dashboard" = 1 ]; then
   EVOGAIT_PACKAGES+=(chromium sqlite3)
   ensure_packages
@@ -94,12 +109,11 @@ if [ "$physics" = 1 ]; then
     runs+=("$g honest mujoco")
   done
   while read -r g stage engine; do
-    "$bin/evogait-sim" validate --genome "$EVOGAIT_ROOT/config/genomes/$g.json" \
+    pool_run "$bin/evogait-sim" validate --genome "$EVOGAIT_ROOT/config/genomes/$g.json" \
       --options "$EVOGAIT_ROOT/config/physics/$stage.json" --engine "$engine" --conditions 50 --seed 1000 \
-      > "$out/physics-$g-$stage-$engine.json" &
-    while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n; done
+      > "$out/physics-$g-$stage-$engine.json"
   done < <(printf '%s\n' "${runs[@]}")
-  wait
+  pool_wait
   python3 "$EVOGAIT_ROOT/scripts/bench_tables.py" "$out" "$EVOGAIT_ROOT/docs/simulator.md"
   log "physics table rewritten in docs/simulator.md (raw output in $out)"
   exit 0
@@ -137,12 +151,12 @@ fi
 if [ "$robustness" = 1 ]; then
   log "robustness (evogait-sim validate --conditions 50 --seed 1000, and at the reference physics, $(nproc) at a time)"
   for g in fast-shuffle robust walking transfer transfer-fast cmaes-stepping; do
-    "$bin/evogait-sim" validate --genome "$EVOGAIT_ROOT/config/genomes/$g.json" --conditions 50 --seed 1000 > "$out/validate-$g.json"
-    "$bin/evogait-sim" validate --genome "$EVOGAIT_ROOT/config/genomes/$g.json" --conditions 50 --seed 1000 \
-      --ranges "$EVOGAIT_ROOT/config/ranges/reference.json" > "$out/validate-$g-reference.json" &
-    while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n; done
+    pool_run "$bin/evogait-sim" validate --genome "$EVOGAIT_ROOT/config/genomes/$g.json" --conditions 50 \
+      --seed 1000 > "$out/validate-$g.json"
+    pool_run "$bin/evogait-sim" validate --genome "$EVOGAIT_ROOT/config/genomes/$g.json" --conditions 50 \
+      --seed 1000 --ranges "$EVOGAIT_ROOT/config/ranges/reference.json" > "$out/validate-$g-reference.json"
   done
-  wait
+  pool_wait
 fi
 
 python3 "$EVOGAIT_ROOT/scripts/bench_tables.py" "$out" "$EVOGAIT_ROOT/docs/benchmarks.md"

@@ -109,7 +109,7 @@ def robustness_table(out_dir, machine):
     for name in ("fast-shuffle", "robust", "walking", "transfer", "transfer-fast", "cmaes-stepping"):
         for suffix, physics in (("", "the default distribution"), ("-reference", "0.5 ms, 50 iterations")):
             p = os.path.join(out_dir, "validate-%s%s.json" % (name, suffix))
-            if not os.path.exists(p):
+            if not os.path.exists(p) or os.path.getsize(p) == 0:
                 continue
             v = json.load(open(p))
             # validate's nominal trial runs at the default physics: shown once, on the default row

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "evogait/gait/cpg.h"
+
 #include "sim_test_util.h"
 
 namespace evogait::sim {
@@ -45,6 +47,27 @@ TEST(PhysicsWorld, ServosTrackTargetsWithinLimits) {
   const auto q = w.JointAngles();
   EXPECT_NEAR(q[gait::Index(gait::LegJoint::kLHipRoll)], 0.1, 0.02);
   EXPECT_GT(q[gait::Index(gait::LegJoint::kRAnkleRoll)], -0.80);
+}
+
+// The benchmark's probe rows add solver work, not force: a robot walking with one more set of
+// motor rows of 1e-9 N·s follows nearly the same path as without them, and a joint still
+// reaches its target (rows that held joints still would stop it).
+TEST(PhysicsWorld, ProbeMotorRowsLeaveTheMotionAlone) {
+  const auto pattern = gait::MakePattern(GenomeFile("walking.json"));
+  auto walk = [&](int probe_sets) {
+    PhysicsWorld w(*Nao(), PhysicsOptions{}, ServoOptions{});
+    if (probe_sets > 0) w.AddProbeMotorRows(probe_sets);
+    w.Place(gait::NeutralPosture());
+    for (int k = 0; k < 200; ++k) {  // 2 s of gait at the 100 Hz control rate, 2 ms steps
+      w.SetTargets(gait::BlendedTargets(pattern, k / 100.0, 1.0));
+      for (int i = 0; i < 5; ++i) w.Step();
+    }
+    return w.TorsoPose().translation();
+  };
+  const Eigen::Vector3d plain = walk(0), probed = walk(2);
+  EXPECT_GT(plain.x(), 0.02);  // it walked
+  EXPECT_LT((probed - plain).norm(), 0.01)
+      << probed.transpose() << " against " << plain.transpose();
 }
 
 }  // namespace evogait::sim
