@@ -100,6 +100,15 @@ def learning_table(path, machine):
     return header(machine, "build/bin/learning_bench --budgets 500,2000 --seeds 3") + table + "\n"
 
 
+def reference_label():
+    """The physics of config/ranges/reference.json, e.g. "0.5 ms, 50 iterations"."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "config", "ranges", "reference.json")
+    r = json.load(open(path))
+    steps = " or ".join("%g ms" % (1000 * t) for t in r["time_steps_s"])
+    iterations = " or ".join(str(i) for i in r["solver_iterations"])
+    return "%s, %s iterations" % (steps, iterations)
+
+
 def robustness_table(out_dir, machine):
     out = header(machine, "build/bin/evogait-sim validate --genome config/genomes/NAME.json --conditions 50 --seed 1000"
                  " [--ranges config/ranges/reference.json]")
@@ -107,7 +116,7 @@ def robustness_table(out_dir, machine):
             "| lateral / distance, median | slip / speed, median |\n")
     out += "|---|---|---|---|---|---|---|---|\n"
     for name in ("fast-shuffle", "robust", "walking", "transfer", "transfer-fast", "cmaes-stepping"):
-        for suffix, physics in (("", "the default distribution"), ("-reference", "0.5 ms, 50 iterations")):
+        for suffix, physics in (("", "the default distribution"), ("-reference", reference_label())):
             p = os.path.join(out_dir, "validate-%s%s.json" % (name, suffix))
             if not os.path.exists(p) or os.path.getsize(p) == 0:
                 continue
