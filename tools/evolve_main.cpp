@@ -4,6 +4,7 @@
 //   evogait-evolve --db FILE.sqlite --resume ID [--threads N]
 // Progress goes to stderr; the last line of stdout is a JSON summary. Exit codes (error.h): 0
 // completed, 2 bad input, 3 the experiment cannot be resumed, 130 interrupted, 1 internal.
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
@@ -11,9 +12,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
-#include <unistd.h>
 
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
@@ -66,16 +67,22 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, OnSignal);
 
   try {
-    auto store = evogait::store::Store::Open(db_path);
-    std::int64_t id = resume_id;
+    // A configuration is read and validated before the database is opened, so that a bad one
+    // leaves no database file behind.
+    std::optional<evogait::experiment::ExperimentConfig> config;
     if (*config_opt) {
       const auto submitted = evogait::ParseJson(ReadFile(config_path), "config " + config_path);
-      const auto config = evogait::experiment::ExperimentConfigFromJson(submitted);
-      for (const auto& note : evogait::experiment::SubmissionNotes(submitted, config))
+      config = evogait::experiment::ExperimentConfigFromJson(submitted);
+      for (const auto& note : evogait::experiment::SubmissionNotes(submitted, *config))
         std::cerr << "evogait-evolve: note: " << note << "\n";
-      id = store->CreateExperiment(config.name, config.algorithm, evogait::experiment::ToJson(config).dump(),
-                                   static_cast<std::int64_t>(config.seed),
-                                   evogait::experiment::PlannedEvaluations(config));
+    }
+    auto store = evogait::store::Store::Open(db_path);
+    std::int64_t id = resume_id;
+    if (config) {
+      id = store->CreateExperiment(config->name, config->algorithm,
+                                   evogait::experiment::ToJson(*config).dump(),
+                                   static_cast<std::int64_t>(config->seed),
+                                   evogait::experiment::PlannedEvaluations(*config));
     } else {
       const auto row = store->GetExperiment(id);
       if (!row) throw evogait::Error(evogait::ErrorCode::kNotFound, "--resume: experiment " + std::to_string(id) + " does not exist in " + db_path);

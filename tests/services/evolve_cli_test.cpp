@@ -150,6 +150,7 @@ TEST(EvolveCli, BadInputIsRejected) {
   r = RunCommand(Evolve() + " --config " + tmp.Write("m.json", "{\"name\": ") + " --db " + db);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("malformed JSON"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(db)) << "a refused configuration left a database behind";
   r = RunCommand(Evolve() + " --db " + db + " --resume 77");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("experiment 77 does not exist"), std::string::npos) << r.err;
