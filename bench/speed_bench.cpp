@@ -320,22 +320,20 @@ void MotorRowsSection(const std::vector<std::string>& gaits, int rounds) {
     const auto g = CommittedGenome(name);
     std::vector<double> base, extra, mujoco;
     double x_base = 0.0, x_extra = 0.0;
+    // Steps/s of the controller alone in a Bullet world with `probe_sets` more sets of rows;
+    // `x` gets the torso's final forward position.
+    auto timed = [&](int probe_sets, double& x) {
+      sim::PhysicsWorld w(Nao(), o.physics, o.servo);
+      w.AddProbeMotorRows(probe_sets);
+      const double t0 = Now();
+      const long long n = bench::StepControllerOnly(w, g, o);
+      const double steps_per_s = static_cast<double>(n) / (Now() - t0);
+      x = w.TorsoPose().translation().x();
+      return steps_per_s;
+    };
     for (int r = 0; r < rounds; ++r) {
-      {
-        sim::PhysicsWorld w(Nao(), o.physics, o.servo);
-        const double t0 = Now();
-        const long long n = bench::StepControllerOnly(w, g, o);
-        base.push_back(static_cast<double>(n) / (Now() - t0));
-        x_base = w.TorsoPose().translation().x();
-      }
-      {
-        sim::PhysicsWorld w(Nao(), o.physics, o.servo);
-        w.AddProbeMotorRows(1);
-        const double t0 = Now();
-        const long long n = bench::StepControllerOnly(w, g, o);
-        extra.push_back(static_cast<double>(n) / (Now() - t0));
-        x_extra = w.TorsoPose().translation().x();
-      }
+      base.push_back(timed(0, x_base));
+      extra.push_back(timed(1, x_extra));
       mujoco.push_back(ControllerOnly(g, mj));
     }
     const double t_base = 1.0 / Median(base), t_extra = 1.0 / Median(extra),

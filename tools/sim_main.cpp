@@ -50,10 +50,15 @@ evogait::gait::Genome LoadGenome(const std::string& path) {
   }
 }
 
+// A trial options file as JSON, or an empty object when no file is given.
+nlohmann::json LoadOptionsJson(const std::string& path) {
+  if (path.empty()) return nlohmann::json::object();
+  return evogait::ParseJson(ReadFile(path, "options"), "options " + path);
+}
+
 // Trial options from a JSON file, or the defaults when no file is given.
 evogait::sim::TrialOptions LoadOptions(const std::string& path) {
-  if (path.empty()) return {};
-  return evogait::sim::TrialOptionsFromJson(evogait::ParseJson(ReadFile(path, "options"), "options " + path), "trial");
+  return evogait::sim::TrialOptionsFromJson(LoadOptionsJson(path), "trial");
 }
 
 void WriteFile(const std::string& path, const std::string& text) {
@@ -181,7 +186,9 @@ int main(int argc, char** argv) {
     }
     if (*validate) {
       const auto genome = LoadGenome(validate_genome);
-      evogait::sim::TrialOptions options = LoadOptions(validate_options);
+      const nlohmann::json options_json = LoadOptionsJson(validate_options);
+      evogait::sim::TrialOptions options =
+          evogait::sim::TrialOptionsFromJson(options_json, "trial");
       if (validate_seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
       options.engine = evogait::sim::EngineKindFromString(validate_engine, "--engine");
       evogait::sim::ConditionRanges ranges;
@@ -196,17 +203,12 @@ int main(int argc, char** argv) {
       }
       // What every condition sets for itself, an --options file or --engine decides for the
       // nominal trial only: say so rather than drop it silently.
-      if (!validate_options.empty()) {
-        const auto j = evogait::ParseJson(ReadFile(validate_options, "options"),
-                                          "options " + validate_options);
-        for (const auto& field : evogait::sim::SettingsConditionsReplace(j, ranges))
-          std::cerr << "evogait-sim: note: every condition sets trial." << field
-                    << " (--ranges); --options sets it for the nominal trial only\n";
-      }
+      for (const auto& field : evogait::sim::SettingsConditionsReplace(options_json, ranges))
+        std::cerr << "evogait-sim: note: every condition sets trial." << field
+                  << " (--ranges); --options sets it for the nominal trial only\n";
       if (validate->count("--engine") > 0 && !ranges.engines.empty())
-        std::cerr << "evogait-sim: note: the conditions run in the engines of --ranges; --engine "
-                     "sets the nominal "
-                     "trial's only\n";
+        std::cerr << "evogait-sim: note: the conditions run in the engines of --ranges; "
+                     "--engine sets the nominal trial's only\n";
       auto report =
           evogait::sim::ValidateGenome(*model, genome, options, ranges, validate_conditions,
                                        static_cast<std::uint64_t>(validate_seed));
