@@ -23,7 +23,6 @@ function(evogait_target_defaults target)
 endfunction()
 
 find_package(Threads REQUIRED)
-find_package(Bullet REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -32,19 +31,7 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Pagmo REQUIRED)
 
-# Bullet's Debian package works in module mode only; wrap it in an imported target.
-# EVOGAIT_BULLET_DOUBLE builds against Debian's double-precision Bullet (the -float64 libraries of
-# the same package) instead; it is measured in docs/benchmarks.md ("Trial speed") and is not the
-# default: it is slower and gives other (equally valid) trajectories.
-option(EVOGAIT_BULLET_DOUBLE "Bullet in double precision (Debian's -float64 libraries)" OFF)
-add_library(evogait_bullet INTERFACE)
-target_include_directories(evogait_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
-if(EVOGAIT_BULLET_DOUBLE)
-  target_compile_definitions(evogait_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
-  target_link_libraries(evogait_bullet INTERFACE BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
-else()
-  target_link_libraries(evogait_bullet INTERFACE ${BULLET_LIBRARIES})
-endif()
+include(third_party/bullet/bullet.cmake)
 
 add_library(evogait_urdfdom INTERFACE)
 target_include_directories(evogait_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})

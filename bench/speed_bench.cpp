@@ -1,16 +1,15 @@
 // Trial speed side by side, in one run, as ratios (docs/benchmarks.md, "Trial speed"):
 //  1. ours against MuJoCo: the same default trial (robot, step, gait, timeline) in Bullet and in
-//     MuJoCo, interleaved round by round, physics steps per second and the outcome in each;
+//     MuJoCo, interleaved round by round, physics steps per second and the outcome in each, and
+//     Bullet with the servo as constraint rows (the physics before the explicit servo);
 //  2. ours against the reference: every committed gait at the default step and solver and at a
 //     0.5 ms step with 50 solver iterations, the nominal trial and the mean over start postures
 //     perturbed by --noise-deg (trials are chaotic, so one trial's distance is a sample, not a
 //     value); the same for other steps and iteration counts, with their speed;
 //  3. the trial's own cost: stepping the same world with the same controller and nothing else,
-//     against the default trial, the trial recording its trajectory and the trial with a push;
-//  4. what the servos' constraint rows cost in Bullet, and the speed against MuJoCo that explicit
-//     servo torques would leave (an extrapolation by one set of rows).
+//     against the default trial, the trial recording its trajectory and the trial with a push.
 //   speed_bench [--rounds 5] [--seeds 4] [--noise-deg 0.2] [--threads 2] [--sections
-//   speed,accuracy,overhead,motor-rows]
+//   speed,accuracy,overhead]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -106,34 +105,49 @@ void Parallel(std::vector<std::function<void()>>& jobs, int threads) {
   for (auto& th : pool) th.join();
 }
 
+// The physics before the explicit servo: Bullet's motor constraint rows, no armature.
+sim::TrialOptions ConstraintServo(sim::TrialOptions o) {
+  o.servo.mode = sim::ServoMode::kConstraint;
+  o.servo.armature_kg_m2 = 0.0;
+  return o;
+}
+
 void SpeedSection(const std::vector<std::string>& gaits, int rounds) {
   std::cout << "### Ours against MuJoCo\n\n"
             << "The default trial (1 s settle + 10 s gait at a 2 ms step, 10 solver iterations) in "
                "each engine, "
-            << rounds << " interleaved rounds, medians.\n\n"
+            << rounds
+            << " interleaved rounds, medians. Bullet runs the default explicit servo and, for "
+               "comparison, the servo as constraint rows without armature (the physics before "
+               "it).\n\n"
             << "| gait | Bullet: steps/s | MuJoCo: steps/s | **Bullet / MuJoCo** | Bullet outcome "
-               "| MuJoCo outcome |\n"
-            << "|---|---|---|---|---|---|\n";
-  std::vector<double> ratios;
+               "| MuJoCo outcome | constraint servo: steps/s | constraint servo / MuJoCo |\n"
+            << "|---|---|---|---|---|---|---|---|\n";
+  std::vector<double> ratios, old_ratios;
   for (const auto& name : gaits) {
     const auto g = CommittedGenome(name);
-    std::vector<double> b, m;
+    std::vector<double> b, m, c;
     sim::TrialResult rb, rm;
     for (int r = 0; r < rounds; ++r) {
       auto x = TimeTrial(g, Options(0.002, 10));
       auto y = TimeTrial(g, Options(0.002, 10, sim::EngineKind::kMujoco));
+      auto z = TimeTrial(g, ConstraintServo(Options(0.002, 10)));
       b.push_back(x.steps_per_s);
       m.push_back(y.steps_per_s);
+      c.push_back(z.steps_per_s);
       rb = x.result;
       rm = y.result;
     }
     const double ratio = Median(b) / Median(m);
     ratios.push_back(ratio);
+    old_ratios.push_back(Median(c) / Median(m));
     std::cout << "| " << name << " | " << Kilo(Median(b)) << " | " << Kilo(Median(m)) << " | **"
-              << Fixed(ratio, 2) << "** | " << Outcome(rb) << " | " << Outcome(rm) << " |\n";
+              << Fixed(ratio, 2) << "** | " << Outcome(rb) << " | " << Outcome(rm) << " | "
+              << Kilo(Median(c)) << " | " << Fixed(old_ratios.back(), 2) << " |\n";
   }
   std::cout << "\nMedian over the gaits: Bullet steps " << Fixed(Median(ratios), 2)
-            << "× as many physics steps per second as MuJoCo.\n\n";
+            << "× as many physics steps per second as MuJoCo (" << Fixed(Median(old_ratios), 2)
+            << "× with the constraint servo).\n\n";
 }
 
 struct Setting {
@@ -294,60 +308,6 @@ void OverheadSection(const std::string& gait_name, int rounds) {
   std::cout << "\n";
 }
 
-// What the servos' constraint rows cost: the controller alone in Bullet with its own motor rows,
-// and with one more set of motor rows whose bound is negligible (the same motion, the solver's
-// work of that many more rows), against MuJoCo's controller alone in the same rounds. Removing
-// the servo rows altogether (explicit motor torques, as the MuJoCo backend computes them) would
-// save what one set costs, so "without servo rows" extrapolates by one set the other way.
-void MotorRowsSection(const std::vector<std::string>& gaits, int rounds) {
-  const sim::TrialOptions o;
-  sim::TrialOptions mj = o;
-  mj.engine = sim::EngineKind::kMujoco;
-  std::cout
-      << "### What the servo rows cost\n\n"
-      << "The controller alone (the trial's schedule, nothing else) at the default setting, "
-      << rounds
-      << " interleaved rounds, medians: Bullet as it is; Bullet with one more motor row on "
-         "every joint, bounded to 1e-9 N·s "
-      << "(nearly the same motion: the distance column compares the two); and MuJoCo. \"Without servo rows\" "
-         "extrapolates the cost of one set of rows the other way: what Bullet would step "
-         "with the servos as explicit torques.\n\n"
-      << "| gait | Bullet: steps/s | + one set of rows | share of a step in the servo rows | "
-         "distance, + rows / as is | MuJoCo: steps/s | Bullet / MuJoCo | **without servo rows "
-         "/ MuJoCo** (extrapolated) |\n"
-      << "|---|---|---|---|---|---|---|---|\n";
-  for (const auto& name : gaits) {
-    const auto g = CommittedGenome(name);
-    std::vector<double> base, extra, mujoco;
-    double x_base = 0.0, x_extra = 0.0;
-    // Steps/s of the controller alone in a Bullet world with `probe_sets` more sets of rows;
-    // `x` gets the torso's final forward position.
-    auto timed = [&](int probe_sets, double& x) {
-      sim::PhysicsWorld w(Nao(), o.physics, o.servo);
-      w.AddProbeMotorRows(probe_sets);
-      const double t0 = Now();
-      const long long n = bench::StepControllerOnly(w, g, o);
-      const double steps_per_s = static_cast<double>(n) / (Now() - t0);
-      x = w.TorsoPose().translation().x();
-      return steps_per_s;
-    };
-    for (int r = 0; r < rounds; ++r) {
-      base.push_back(timed(0, x_base));
-      extra.push_back(timed(1, x_extra));
-      mujoco.push_back(ControllerOnly(g, mj));
-    }
-    const double t_base = 1.0 / Median(base), t_extra = 1.0 / Median(extra),
-                 t_mj = 1.0 / Median(mujoco);
-    const double t_none = 2.0 * t_base - t_extra;
-    std::cout << "| " << name << " | " << Kilo(Median(base)) << " | " << Kilo(Median(extra))
-              << " | " << Fixed(100.0 * (t_extra - t_base) / t_base, 0) << " % | "
-              << (std::fabs(x_base) > 0.05 ? Fixed(x_extra / x_base, 4) : std::string("—")) << " | "
-              << Kilo(Median(mujoco)) << " | " << Fixed(t_mj / t_base, 2) << " | **"
-              << (t_none > 0.0 ? Fixed(t_mj / t_none, 2) : std::string("—")) << "** |\n";
-  }
-  std::cout << "\n";
-}
-
 std::vector<std::string> Split(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);
@@ -367,7 +327,7 @@ int main(int argc, char** argv) {
   std::string gaits = "walking,robust,transfer,transfer-fast";
   std::string accuracy_gaits =
       "walking,robust,transfer,transfer-fast,cmaes-stepping,fast-shuffle,standing";
-  std::string sections = "speed,accuracy,overhead,motor-rows";
+  std::string sections = "speed,accuracy,overhead";
   app.add_option("--rounds", rounds, "interleaved timing rounds")->check(CLI::Range(1, 100));
   app.add_option("--seeds", seeds, "noisy start postures per gait and setting")
       ->check(CLI::Range(1, 100));
@@ -377,7 +337,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64));
   app.add_option("--gaits", gaits, "committed gaits timed against MuJoCo");
   app.add_option("--accuracy-gaits", accuracy_gaits, "committed gaits compared with the reference");
-  app.add_option("--sections", sections, "speed, accuracy, overhead, motor-rows");
+  app.add_option("--sections", sections, "speed, accuracy, overhead");
   CLI11_PARSE(app, argc, argv);
   try {
     for (const auto& s : Split(sections)) {
@@ -387,11 +347,8 @@ int main(int argc, char** argv) {
         AccuracySection(Split(accuracy_gaits), seeds, noise_deg, threads, rounds);
       } else if (s == "overhead") {
         OverheadSection(Split(gaits).front(), rounds);
-      } else if (s == "motor-rows") {
-        MotorRowsSection(Split(gaits), rounds);
       } else {
-        std::cerr << "speed_bench: unknown section '" << s
-                  << "' (speed, accuracy, overhead, motor-rows)\n";
+        std::cerr << "speed_bench: unknown section '" << s << "' (speed, accuracy, overhead)\n";
         return 2;
       }
       std::cout.flush();

@@ -32,7 +32,7 @@ RUN mkdir -p /usr/share/man/man1 \
  && apt-get install -y --no-install-recommends \
       build-essential cmake pkg-config \
       libfastrtps-dev fastddsgen fastdds-tools libfastcdr-dev default-jre-headless \
-      libbullet-dev libeigen3-dev libsqlite3-dev sqlite3 libcpp-httplib-dev nlohmann-json3-dev \
+      dpkg-dev patch xz-utils libeigen3-dev libsqlite3-dev sqlite3 libcpp-httplib-dev nlohmann-json3-dev \
       libgtest-dev libbenchmark-dev liburdfdom-dev liburdfdom-tools libcli11-dev libspdlog-dev \
       prometheus-cpp-dev libmujoco-dev libqhull-dev libgl-dev libopengl-dev libglx-dev libpagmo-dev \
       libegl-dev libegl1-mesa-dev libpng-dev nodejs npm \
@@ -40,6 +40,7 @@ RUN mkdir -p /usr/share/man/man1 \
 
 WORKDIR /src
 COPY CMakeLists.txt ./
+COPY third_party/ third_party/
 COPY idl/ idl/
 COPY db/ db/
 COPY models/ models/

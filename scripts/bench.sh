@@ -103,7 +103,7 @@ if [ "$physics" = 1 ]; then
   log "physics before/after (evogait-sim validate --conditions 50 --seed 1000, $(nproc) at a time)"
   runs=()
   for g in fast-shuffle robust walking; do
-    for stage in before motors motors-stops honest; do
+    for stage in before motors motors-stops collisions honest; do
       runs+=("$g $stage bullet")
     done
     runs+=("$g honest mujoco")

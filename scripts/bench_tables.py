@@ -134,7 +134,8 @@ PHYSICS_STAGES = (
     ("before", "bullet", "before: full effort at any speed, no hard stops, legs pass through each other"),
     ("motors", "bullet", "+ torque-speed limit"),
     ("motors-stops", "bullet", "+ hard stops"),
-    ("honest", "bullet", "+ leg collisions (all of it: the default)"),
+    ("collisions", "bullet", "+ leg collisions (the default until the explicit servo)"),
+    ("honest", "bullet", "+ explicit servo with rotor inertia (all of it: the default)"),
     ("honest", "mujoco", "all of it, in MuJoCo"),
 )
 

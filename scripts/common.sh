@@ -7,7 +7,7 @@ EVOGAIT_BUILD="${EVOGAIT_BUILD:-$EVOGAIT_ROOT/build}"
 EVOGAIT_PACKAGES=(
   build-essential cmake pkg-config
   libfastrtps-dev fastddsgen fastdds-tools libfastcdr-dev default-jre-headless
-  libbullet-dev libeigen3-dev libsqlite3-dev sqlite3 libcpp-httplib-dev nlohmann-json3-dev
+  dpkg-dev patch xz-utils libeigen3-dev libsqlite3-dev sqlite3 libcpp-httplib-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev liburdfdom-dev liburdfdom-tools libcli11-dev libspdlog-dev
   prometheus-cpp-dev libmujoco-dev libqhull-dev libgl-dev libopengl-dev libglx-dev libegl-dev libegl1-mesa-dev libgl1-mesa-dri libpng-dev libpagmo-dev curl jq python3
 )

@@ -1,5 +1,6 @@
 // The layout's promises, checked on the built binaries' direct dependencies (the ELF NEEDED
-// entries, read with readelf): the stateless simulator worker links no database, and the
+// entries, read with readelf) and, for Bullet, which is linked statically (third_party/bullet),
+// on their symbols (read with nm): the stateless simulator worker links no database, and the
 // gateway and the evolution service link no physics engine. (Debian's Fast DDS library itself
 // depends on libsqlite3 for its optional persistence service, so `ldd`, which lists
 // dependencies of dependencies, shows it for every DDS program.)
@@ -26,6 +27,13 @@ std::set<std::string> Needed(const std::string& binary) {
   return libs;
 }
 
+// Whether the binary defines a symbol whose demangled name contains `fragment`.
+bool Defines(const std::string& binary, const std::string& fragment) {
+  const RunResult r = RunCommand("nm --defined-only -C " + BinDir() + "/" + binary);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.out.find(fragment) != std::string::npos;
+}
+
 bool Any(const std::set<std::string>& libs, const std::string& fragment) {
   for (const auto& l : libs)
     if (l.find(fragment) != std::string::npos) return true;
@@ -37,8 +45,9 @@ bool Any(const std::set<std::string>& libs, const std::string& fragment) {
 // The worker keeps no state: simulation and DDS, no SQLite.
 TEST(Layering, SimulatorWorkerLinksNoDatabase) {
   const auto libs = Needed("evogait-simulator");
-  ASSERT_TRUE(Any(libs, "libBulletDynamics")) << "readelf found no dependencies";
-  ASSERT_TRUE(Any(libs, "libfastrtps"));
+  ASSERT_TRUE(Any(libs, "libfastrtps")) << "readelf found no dependencies";
+  ASSERT_TRUE(Defines("evogait-simulator", "btMultiBodyDynamicsWorld::")) << "nm found no Bullet";
+  EXPECT_TRUE(Any(libs, "libmujoco"));
   EXPECT_FALSE(Any(libs, "sqlite"));
 }
 
@@ -47,7 +56,8 @@ TEST(Layering, GatewayAndEvolutionLinkNoPhysics) {
   for (const char* binary : {"evogait-gateway", "evogait-evolution"}) {
     const auto libs = Needed(binary);
     ASSERT_TRUE(Any(libs, "sqlite")) << binary << ": readelf found no dependencies";
+    EXPECT_FALSE(Defines(binary, "btMultiBody")) << binary;
     EXPECT_FALSE(Any(libs, "Bullet")) << binary;
-    EXPECT_FALSE(Any(libs, "LinearMath")) << binary;
+    EXPECT_FALSE(Any(libs, "mujoco")) << binary;
   }
 }

@@ -56,6 +56,27 @@ TEST(TrialOptions, ErrorsNameTheField) {
                 .find("control_rate_hz"),
             std::string::npos);
   EXPECT_EQ(ErrorOf(R"({"seed": -3})"), "trial.seed: must be >= 0");
+  EXPECT_NE(ErrorOf(R"({"servo": {"mode": "implicit"}})").find("trial.servo.mode"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"servo": {"armature_kg_m2": -0.01}})").find("trial.servo.armature_kg_m2"),
+            std::string::npos);
+}
+
+// The servo's mode and armature: the explicit servo with 0.02 kg·m² by default (docs/simulator.md),
+// the constraint rows on request; both round-trip.
+TEST(TrialOptions, ServoModeAndArmature) {
+  const TrialOptions d;
+  EXPECT_EQ(d.servo.mode, ServoMode::kExplicit);
+  EXPECT_EQ(d.servo.armature_kg_m2, 0.02);
+  const TrialOptions o = TrialOptionsFromJson(
+      nlohmann::json::parse(R"({"servo": {"mode": "constraint", "armature_kg_m2": 0}})"));
+  EXPECT_EQ(o.servo.mode, ServoMode::kConstraint);
+  EXPECT_EQ(o.servo.armature_kg_m2, 0.0);
+  const nlohmann::json j = ToJson(o);
+  EXPECT_EQ(j["servo"]["mode"], "constraint");
+  const TrialOptions back = TrialOptionsFromJson(j);
+  EXPECT_EQ(back.servo.mode, ServoMode::kConstraint);
+  EXPECT_EQ(back.servo.armature_kg_m2, 0.0);
 }
 
 }  // namespace evogait::sim

@@ -49,25 +49,67 @@ TEST(PhysicsWorld, ServosTrackTargetsWithinLimits) {
   EXPECT_GT(q[gait::Index(gait::LegJoint::kRAnkleRoll)], -0.80);
 }
 
-// The benchmark's probe rows add solver work, not force: a robot walking with one more set of
-// motor rows of 1e-9 N·s follows nearly the same path as without them, and a joint still
-// reaches its target (rows that held joints still would stop it).
-TEST(PhysicsWorld, ProbeMotorRowsLeaveTheMotionAlone) {
-  const auto pattern = gait::MakePattern(GenomeFile("walking.json"));
-  auto walk = [&](int probe_sets) {
-    PhysicsWorld w(*Nao(), PhysicsOptions{}, ServoOptions{});
-    if (probe_sets > 0) w.AddProbeMotorRows(probe_sets);
+// The explicit servo gives each joint the torque that reaches the commanded speed within one
+// step for the joint's own inertia, armature included. The head yaw of the standing whole-body
+// robot (a light subtree on a heavy, supported torso) gets a small target offset, so the torque
+// stays inside the motor's range: after one step its speed is the servo law's command,
+// gain * offset, computed here. A wrong inertia (the armature left out of it, or missing from
+// Bullet's dynamics, at 0.5 kg·m² 30 times the head's own) would miss it by that factor.
+TEST(PhysicsWorld, ExplicitServoReachesTheCommandInOneStep) {
+  static const auto whole = SimModel::LoadFile(SimModel::DefaultUrdfPath(), Scope::kWholeBody);
+  const int head = whole->BodyOfJoint("HeadYaw");
+  ASSERT_GT(head, 0);
+  // (Without armature the head's reaction turns the torso a little within the step, and the
+  // joint overshoots by 13 %: the diagonal of the mass matrix ignores the coupling.)
+  for (double armature : {0.02, 0.5}) {
+    ServoOptions servo;
+    servo.armature_kg_m2 = armature;
+    ASSERT_EQ(servo.mode, ServoMode::kExplicit);
+    PhysicsWorld w(*whole, PhysicsOptions{}, servo);
+    const std::vector<double> posture = whole->Posture(gait::NeutralPosture());
     w.Place(gait::NeutralPosture());
-    for (int k = 0; k < 200; ++k) {  // 2 s of gait at the 100 Hz control rate, 2 ms steps
+    std::vector<double> targets = posture;
+    constexpr double kOffsetRad = 2e-5;
+    targets[static_cast<std::size_t>(head)] += kOffsetRad;
+    w.SetBodyTargets(targets);
+    w.Step();
+    const double expected = servo.position_gain_per_s * kOffsetRad;  // 1 mrad/s
+    EXPECT_NEAR(w.BodyJointSpeeds()[static_cast<std::size_t>(head)], expected, 0.05 * expected)
+        << armature;
+    // The torque that did it: the speed change times the joint's inertia over the step; with
+    // the armature alone (the head's own inertia is much smaller) it is armature * 0.5 rad/s².
+    if (armature == 0.5) {
+      EXPECT_NEAR(w.BodyMotorTorques()[static_cast<std::size_t>(head)], armature * expected / 0.002,
+                  0.1 * armature * expected / 0.002);
+    }
+  }
+}
+
+// The constraint servo (the motor rows of the physics before the explicit servo) still holds a
+// standing posture, and it and the explicit servo both walk the committed gait forwards.
+TEST(PhysicsWorld, ConstraintServoStandsAndWalks) {
+  ServoOptions rows;
+  rows.mode = ServoMode::kConstraint;
+  rows.armature_kg_m2 = 0.0;
+  {
+    PhysicsWorld w(*Nao(), PhysicsOptions{}, rows);
+    const auto posture = gait::NeutralPosture();
+    w.Place(posture);
+    for (int i = 0; i < 500; ++i) w.Step();
+    const auto q = w.JointAngles();
+    for (std::size_t j = 0; j < q.size(); ++j) EXPECT_NEAR(q[j], posture[j], 0.02) << j;
+  }
+  const auto pattern = gait::MakePattern(GenomeFile("transfer.json"));
+  for (const ServoOptions& servo : {rows, ServoOptions{}}) {
+    PhysicsWorld w(*Nao(), PhysicsOptions{}, servo);
+    w.Place(gait::NeutralPosture());
+    for (int k = 0; k < 300; ++k) {  // 3 s of gait at the 100 Hz control rate
       w.SetTargets(gait::BlendedTargets(pattern, k / 100.0, 1.0));
       for (int i = 0; i < 5; ++i) w.Step();
     }
-    return w.TorsoPose().translation();
-  };
-  const Eigen::Vector3d plain = walk(0), probed = walk(2);
-  EXPECT_GT(plain.x(), 0.02);  // it walked
-  EXPECT_LT((probed - plain).norm(), 0.01)
-      << probed.transpose() << " against " << plain.transpose();
+    EXPECT_GT(w.TorsoPose().translation().x(), 0.2) << ToString(servo.mode);
+    EXPECT_GT(w.TorsoPose().translation().z(), 0.25) << ToString(servo.mode);
+  }
 }
 
 }  // namespace evogait::sim

@@ -25,12 +25,9 @@ using sim::SimModel;
 // lagged their targets by 0.14 rad RMS against Bullet's under the same targets, even in zero
 // gravity, and every evolved gait fell (docs/crosscheck.md). With this motor the two engines'
 // joints agree to 0.003 rad RMS.
-// Rotor inertia reflected through the gearbox (kg·m²) on every actuated joint. Without it,
-// MuJoCo's stiff velocity servos on the light feet chatter against the soft contacts: the
-// standing posture's feet slid at 5 cm/s and the torso crept 4.7 cm in 5 s; with 0.005, 0.01,
-// 0.02 and 0.05 the creep was 8.8, 1.3, 0.0 and 0.0 mm (docs/crosscheck.md). 0.02 is the
-// smallest value tried that stands still. Bullet's btMultiBody has no armature.
-constexpr double kArmatureKgM2 = 0.02;
+// The actuated joints' rotor inertia (armature) is the servo options' armature_kg_m2, set per
+// world; the compiled model carries the default. Without it, MuJoCo's stiff servos on the light
+// feet chatter against the soft contacts (docs/crosscheck.md).
 
 // Time constant of the joint limits' constraint (s): MuJoCo's default, 0.02 s, let the knee of a
 // robot folding under its own weight pass its limit by 0.19 rad; at 0.004 s (twice the default
@@ -175,7 +172,8 @@ class MujocoWorld : public sim::Engine {
     for (int p = 0; p < m_->npair; ++p) m_->pair_friction[5 * p] = m_->pair_friction[5 * p + 1] = physics.body_friction;
     if (!physics.hard_stops)
       for (int j = 0; j < m_->njnt; ++j) m_->jnt_limited[j] = 0;
-    for (int v = 0; v < 6; ++v) m_->dof_armature[v] = 0.0;  // the armature is the motors', not the free base's
+    for (int v = 0; v < m_->nv; ++v)
+      m_->dof_armature[v] = v < 6 ? 0.0 : servo.armature_kg_m2;  // the motors', not the free base's
     const int bodies = static_cast<int>(model.tree().bodies.size());
     for (int i = 0; i < bodies; ++i) {
       const double s = static_cast<std::size_t>(i) < physics.body_mass_scale.size() ? physics.body_mass_scale[static_cast<std::size_t>(i)] : 1.0;
@@ -376,9 +374,11 @@ std::string MujocoModelXml(const SimModel& model, bool leg_collisions) {
     << "<compiler angle=\"radian\" inertiafromgeom=\"false\" boundmass=\"0\" boundinertia=\"0\"/>\n"
     << "<option timestep=\"0.002\" iterations=\"10\" integrator=\"implicit\"/>\n"
     << "<default><geom contype=\"0\" conaffinity=\"0\" condim=\"3\"/>"
-    << "<joint armature=\"" << kArmatureKgM2 << "\" damping=\"0\" solreflimit=\"" << kLimitTimeConstS << " 1\"/></default>\n"
+    << "<joint armature=\"" << sim::ServoOptions{}.armature_kg_m2
+    << "\" damping=\"0\" solreflimit=\"" << kLimitTimeConstS << " 1\"/></default>\n"
     << "<worldbody>\n"
-    << "<geom name=\"floor\" type=\"plane\" size=\"50 50 0.1\" contype=\"1\" conaffinity=\"1\" condim=\"3\"/>\n";
+    << "<geom name=\"floor\" type=\"plane\" size=\"50 50 0.1\" contype=\"1\" conaffinity=\"1\" "
+       "condim=\"3\"/>\n";
   LegGeoms legs;
   WriteBody(model, 0, children, x, legs);
   x << "</worldbody>\n";

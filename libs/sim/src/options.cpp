@@ -45,6 +45,17 @@ EngineKind EngineKindFromString(std::string_view s, std::string_view path) {
   ThrowInvalid(std::string(path) + ": unknown engine \"" + std::string(s) + "\" (expected \"bullet\" or \"mujoco\")");
 }
 
+std::string_view ToString(ServoMode m) {
+  return m == ServoMode::kConstraint ? "constraint" : "explicit";
+}
+
+ServoMode ServoModeFromString(std::string_view s, std::string_view path) {
+  if (s == "explicit") return ServoMode::kExplicit;
+  if (s == "constraint") return ServoMode::kConstraint;
+  ThrowInvalid(std::string(path) + ": unknown servo mode \"" + std::string(s) +
+               "\" (expected \"explicit\" or \"constraint\")");
+}
+
 void Validate(const TrialOptions& o) {
   RequireRange(o.duration_s, 0.01, 600.0, "trial.duration_s");
   RequireRange(o.settle_s, 0.0, 10.0, "trial.settle_s");
@@ -68,6 +79,7 @@ void Validate(const TrialOptions& o) {
   RequireRange(o.servo.position_gain_per_s, 0.1, 10000.0, "trial.servo.position_gain_per_s");
   RequireRange(o.servo.effort_scale, 0.01, 100.0, "trial.servo.effort_scale");
   RequireRange(o.servo.gearbox_efficiency, 0.05, 1.0, "trial.servo.gearbox_efficiency");
+  RequireRange(o.servo.armature_kg_m2, 0.0, 1.0, "trial.servo.armature_kg_m2");
   if (1.0 / o.servo.control_rate_hz < o.physics.time_step_s * (1.0 - 1e-9))
     ThrowInvalid("trial.servo.control_rate_hz: the control period is shorter than the physics step");
   RequireRange(o.fitness.speed_weight, 0.0, 1e6, "trial.fitness.speed_weight");
@@ -155,13 +167,19 @@ TrialOptions TrialOptionsFromJson(const nlohmann::json& j, std::string_view path
     const std::string p = JoinPath(path, "servo");
     const auto& sj = j["servo"];
     RequireObjectWithKeys(sj, p,
-                          {"control_rate_hz", "position_gain_per_s", "effort_scale", "torque_speed_limit",
-                           "gearbox_efficiency"});
+                          {"control_rate_hz", "position_gain_per_s", "effort_scale",
+                           "torque_speed_limit", "gearbox_efficiency", "mode", "armature_kg_m2"});
     ReadOptionalNumber(sj, "control_rate_hz", p, o.servo.control_rate_hz);
     ReadOptionalNumber(sj, "position_gain_per_s", p, o.servo.position_gain_per_s);
     ReadOptionalNumber(sj, "effort_scale", p, o.servo.effort_scale);
     ReadOptionalBool(sj, "torque_speed_limit", p, o.servo.torque_speed_limit);
     ReadOptionalNumber(sj, "gearbox_efficiency", p, o.servo.gearbox_efficiency);
+    if (sj.contains("mode")) {
+      std::string mode;
+      ReadOptionalString(sj, "mode", p, mode);
+      o.servo.mode = ServoModeFromString(mode, JoinPath(p, "mode"));
+    }
+    ReadOptionalNumber(sj, "armature_kg_m2", p, o.servo.armature_kg_m2);
   }
   if (j.contains("fitness")) {
     o.fitness = FitnessOptionsFromJson(j["fitness"], JoinPath(path, "fitness"), o.fitness);
@@ -197,7 +215,9 @@ nlohmann::json ToJson(const TrialOptions& o) {
             {"position_gain_per_s", o.servo.position_gain_per_s},
             {"effort_scale", o.servo.effort_scale},
             {"torque_speed_limit", o.servo.torque_speed_limit},
-            {"gearbox_efficiency", o.servo.gearbox_efficiency}}},
+            {"gearbox_efficiency", o.servo.gearbox_efficiency},
+            {"mode", ToString(o.servo.mode)},
+            {"armature_kg_m2", o.servo.armature_kg_m2}}},
           {"fitness", ToJson(o.fitness)},
           {"engine", ToString(o.engine)}};
 }

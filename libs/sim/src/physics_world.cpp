@@ -12,6 +12,11 @@
 #include <Eigen/Eigenvalues>
 #include <string>
 
+#ifndef BT_MULTIBODY_HAS_JOINT_ARMATURE
+#error \
+    "Bullet without the joint armature: build against third_party/bullet (fetch.sh, armature.patch)"
+#endif
+
 #include "evogait/common/error.h"
 #include <btBulletDynamicsCommon.h>
 
@@ -67,12 +72,17 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btCompoundShape>> compounds;
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // index = body - 1
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // index = body - 1; kConstraint only
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> stops;
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> probes;  // AddProbeMotorRows
   std::vector<Eigen::Isometry3d> com_in_body;  // principal COM frame in each body's frame
   std::vector<double> targets;                 // index = body
+  std::vector<double> torques;  // index = body - 1: kExplicit's torques of the last step
   btVector3 torso_force{0, 0, 0};
+  // kExplicit's joint-space inertia diagonal, per joint (index = body - 1); scratch per step.
+  std::vector<double> joint_inertia;
+  std::vector<Eigen::Matrix3d> sub_inertia;  // index = body: the subtree's inertia about the origin
+  std::vector<Eigen::Vector3d> sub_moment;   // the subtree's first moment of mass
+  std::vector<double> sub_mass;
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
 
@@ -81,7 +91,6 @@ struct PhysicsWorld::Impl {
 
   ~Impl() {
     for (auto& motor : motors) world.removeMultiBodyConstraint(motor.get());
-    for (auto& probe : probes) world.removeMultiBodyConstraint(probe.get());
     for (auto& stop : stops) world.removeMultiBodyConstraint(stop.get());
     for (auto& c : colliders) world.removeCollisionObject(c.get());
     if (body) world.removeMultiBody(body.get());
@@ -89,7 +98,14 @@ struct PhysicsWorld::Impl {
   }
 
   void Build();
+  void JointInertias();
   btCompoundShape* MakeShape(const robot::Body& b, const Eigen::Isometry3d& com);
+  // The servo torque of body b's joint in the last step.
+  double JointTorque(int b) const {
+    const auto i = static_cast<std::size_t>(b - 1);
+    if (servo.mode == ServoMode::kExplicit) return torques[i];
+    return double(motors[i]->getAppliedImpulse(0)) / physics.time_step_s;
+  }
   void SyncTransforms() {
     body->forwardKinematics(scratch_q, scratch_m);
     body->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
@@ -180,6 +196,7 @@ void PhysicsWorld::Impl::Build() {
                         b.parent - 1, ToBt(Eigen::Matrix3d(parent_com_to_this_com.linear().transpose())),
                         ToBt(axis_in_this), ToBt(pivot_in_parent_com), ToBt(pivot_to_com_in_this), true);
   }
+  for (int i = 0; i < links; ++i) body->getLink(i).m_jointArmature = btScalar(servo.armature_kg_m2);
   body->finalizeMultiDof();
   body->setLinearDamping(0);
   body->setAngularDamping(0);
@@ -219,19 +236,74 @@ void PhysicsWorld::Impl::Build() {
   }
 
   targets.assign(bodies.size(), 0.0);
-  motors.resize(static_cast<std::size_t>(links));
+  torques.assign(static_cast<std::size_t>(links), 0.0);
+  joint_inertia.assign(static_cast<std::size_t>(links), 0.0);
+  sub_inertia.resize(bodies.size());
+  sub_moment.resize(bodies.size());
+  sub_mass.resize(bodies.size());
+  if (servo.mode == ServoMode::kConstraint) motors.resize(static_cast<std::size_t>(links));
   for (int i = 1; i <= links; ++i) {
     const auto& lim = model.limits()[static_cast<std::size_t>(i)];
-    const double max_impulse = ServoTorqueRange(lim, servo, 0.0).upper_n_m * physics.time_step_s;
-    auto motor = std::make_unique<btMultiBodyJointMotor>(body.get(), i - 1, btScalar(0), btScalar(max_impulse));
-    world.addMultiBodyConstraint(motor.get());
-    motors[static_cast<std::size_t>(i - 1)] = std::move(motor);
+    if (servo.mode == ServoMode::kConstraint) {
+      const double max_impulse = ServoTorqueRange(lim, servo, 0.0).upper_n_m * physics.time_step_s;
+      auto motor = std::make_unique<btMultiBodyJointMotor>(body.get(), i - 1, btScalar(0),
+                                                           btScalar(max_impulse));
+      world.addMultiBodyConstraint(motor.get());
+      motors[static_cast<std::size_t>(i - 1)] = std::move(motor);
+    }
     if (physics.hard_stops) {
       auto stop = std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), i - 1, btScalar(lim.lower_rad),
                                                                     btScalar(lim.upper_rad));
       world.addMultiBodyConstraint(stop.get());
       stops.push_back(std::move(stop));
     }
+  }
+}
+
+// Each joint's entry on the diagonal of the joint-space mass matrix: the inertia of the bodies
+// beyond it about its axis (composite-rigid-body), plus its armature. The subtrees are summed
+// leaves first (bodies are numbered parents first) as mass, first moment and inertia about the
+// world origin; each joint then moves its subtree's inertia to its own pivot.
+void PhysicsWorld::Impl::JointInertias() {
+  const int links = body->getNumLinks();
+  for (int k = links; k >= 1; --k) {
+    const auto kb = static_cast<std::size_t>(k);
+    const btMultibodyLink& link = body->getLink(k - 1);
+    const btTransform& t = link.m_cachedWorldTransform;
+    const btMatrix3x3& rb = t.getBasis();
+    Eigen::Matrix3d r;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) r(a, b) = rb[a][b];
+    const Eigen::Vector3d d = ToEigen(link.m_inertiaLocal);
+    const Eigen::Vector3d c = ToEigen(t.getOrigin());
+    const double m = link.m_mass;
+    sub_mass[kb] = m;
+    sub_moment[kb] = m * c;
+    sub_inertia[kb] = r * d.asDiagonal() * r.transpose() +
+                      m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+  }
+  for (int k = links; k >= 1; --k) {
+    const auto kb = static_cast<std::size_t>(k);
+    const auto p = static_cast<std::size_t>(model.tree().bodies[kb].parent);
+    if (p == 0) continue;
+    sub_mass[p] += sub_mass[kb];
+    sub_moment[p] += sub_moment[kb];
+    sub_inertia[p] += sub_inertia[kb];
+  }
+  for (int k = 1; k <= links; ++k) {
+    const auto kb = static_cast<std::size_t>(k);
+    const btMultibodyLink& link = body->getLink(k - 1);
+    const btTransform& t = link.m_cachedWorldTransform;
+    const Eigen::Vector3d a = ToEigen(t.getBasis() * link.getAxisTop(0)).normalized();
+    const Eigen::Vector3d p = ToEigen(t.getOrigin() - t.getBasis() * link.m_eVector);
+    // Parallel axis from the origin to p: I_p = I_O + (M |p|^2 - 2 h.p) 1 - (M p p^T - h p^T - p
+    // h^T).
+    const double mass = sub_mass[kb];
+    const Eigen::Vector3d& h = sub_moment[kb];
+    const Eigen::Matrix3d ip =
+        sub_inertia[kb] + (mass * p.squaredNorm() - 2.0 * h.dot(p)) * Eigen::Matrix3d::Identity() -
+        (mass * p * p.transpose() - h * p.transpose() - p * h.transpose());
+    joint_inertia[kb - 1] = a.dot(ip * a) + servo.armature_kg_m2;
   }
 }
 
@@ -242,20 +314,6 @@ PhysicsWorld::PhysicsWorld(const SimModel& model, const PhysicsOptions& physics,
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
-
-void PhysicsWorld::AddProbeMotorRows(int sets) {
-  auto& im = *impl_;
-  // Bullet skips a motor whose bound is exactly 0, so the bound is tiny instead.
-  constexpr double kProbeImpulseNS = 1e-9;
-  for (int k = 0; k < sets; ++k) {
-    for (std::size_t i = 0; i < im.motors.size(); ++i) {
-      auto probe = std::make_unique<btMultiBodyJointMotor>(im.body.get(), static_cast<int>(i),
-                                                           btScalar(0), btScalar(kProbeImpulseNS));
-      im.world.addMultiBodyConstraint(probe.get());
-      im.probes.push_back(std::move(probe));
-    }
-  }
-}
 
 void PhysicsWorld::Place(const gait::LegTargets& posture_rad) {
   auto& im = *impl_;
@@ -286,16 +344,29 @@ void PhysicsWorld::SetTargets(const gait::LegTargets& targets_rad) {
 
 void PhysicsWorld::Step() {
   auto& im = *impl_;
-  for (std::size_t i = 0; i < im.motors.size(); ++i) {
-    const std::size_t b = i + 1;
-    const double q = im.body->getJointPos(static_cast<int>(i));
-    const double w = im.body->getJointVel(static_cast<int>(i));
+  const int links = im.body->getNumLinks();
+  if (im.servo.mode == ServoMode::kExplicit) im.JointInertias();
+  for (int i = 0; i < links; ++i) {
+    const auto b = static_cast<std::size_t>(i + 1);
+    const double q = im.body->getJointPos(i);
+    const double w = im.body->getJointVel(i);
     const auto& lim = im.model.limits()[b];
     const double v = ServoVelocityCommand(im.targets[b], q, im.servo.position_gain_per_s, lim);
-    im.motors[i]->setVelocityTarget(btScalar(v), 1);
+    if (im.servo.mode == ServoMode::kExplicit) {
+      // The torque that reaches the commanded speed within the step for the joint's own
+      // inertia, inside the motor's range, as the MuJoCo engine does.
+      const auto range = ServoTorqueRange(lim, im.servo, w);
+      const double tau = std::clamp(im.joint_inertia[b - 1] * (v - w) / im.physics.time_step_s,
+                                    range.lower_n_m, range.upper_n_m);
+      im.torques[b - 1] = tau;
+      im.body->addJointTorque(i, btScalar(tau));
+      continue;
+    }
+    im.motors[b - 1]->setVelocityTarget(btScalar(v), 1);
     // Bullet's motor row takes one symmetric bound: the end of the torque range on the side
     // the command drives towards.
-    im.motors[i]->setMaxAppliedImpulse(btScalar(ServoTorqueBound(lim, im.servo, w, v) * im.physics.time_step_s));
+    im.motors[b - 1]->setMaxAppliedImpulse(
+        btScalar(ServoTorqueBound(lim, im.servo, w, v) * im.physics.time_step_s));
   }
   if (!im.torso_force.isZero()) im.body->addBaseForce(im.torso_force);
   im.world.stepSimulation(btScalar(im.physics.time_step_s), 0, btScalar(im.physics.time_step_s));
@@ -323,9 +394,7 @@ gait::LegTargets PhysicsWorld::JointSpeeds() const {
 gait::LegTargets PhysicsWorld::MotorTorques() const {
   const auto& im = *impl_;
   if (time_s_ == 0.0) return gait::LegTargets{};  // Bullet allocates the motor rows at the first step
-  return PerLegJoint(im.model, [&](int b) {
-    return double(im.motors[static_cast<std::size_t>(b - 1)]->getAppliedImpulse(0)) / im.physics.time_step_s;
-  });
+  return PerLegJoint(im.model, [&](int b) { return im.JointTorque(b); });
 }
 
 double PhysicsWorld::TotalMassKg() const {
@@ -359,8 +428,7 @@ std::vector<double> PhysicsWorld::BodyMotorTorques() const {
   const auto& im = *impl_;
   std::vector<double> out(im.targets.size(), 0.0);
   if (time_s_ == 0.0) return out;  // Bullet allocates the motor rows at the first step
-  for (std::size_t b = 1; b < out.size(); ++b)
-    out[b] = double(im.motors[b - 1]->getAppliedImpulse(0)) / im.physics.time_step_s;
+  for (std::size_t b = 1; b < out.size(); ++b) out[b] = im.JointTorque(static_cast<int>(b));
   return out;
 }
 

@@ -5,17 +5,13 @@
 //   - the same two sole boxes, the only geometry that touches the floor, and a floor plane
 //     with the same friction (MuJoCo takes the larger of two frictions, Bullet the product with
 //     the ground's 1.0: both give foot_friction);
-//   - no joint limits, as in the Bullet world: a target is clipped to the joint's range, the
-//     joint itself has no stop;
-//   - one difference: a rotor armature of 0.02 kg·m² on each actuated joint, which MuJoCo
-//     needs to hold the standing posture still (mujoco_world.cpp says why; Bullet has none).
-// The servo is the shared law (servo.h): the velocity command gain * (target - q), capped at
-// the velocity limit, as the control of a MuJoCo velocity actuator with forcerange +-effort.
-// MuJoCo's implicit integrator treats the actuator's velocity gain implicitly, so a stiff gain
-// tracks the command within a step the way Bullet's motor constraint does.
+//   - the same joint limits (hard stops, off with physics.hard_stops) and the same rotor
+//     inertia (armature, servo.armature_kg_m2) on each actuated joint.
+// The servo is the shared law (servo.h) realised as the Bullet world's default explicit servo:
+// each step, the torque that reaches the commanded speed within the step for the joint's own
+// inertia (the diagonal of MuJoCo's joint-space mass matrix), clipped to the motor's range.
 // Where MuJoCo differs: soft contacts (solref/solimp at MuJoCo's defaults, so a sole sinks
-// by about a millimetre under load), pyramidal friction cones, and the implicit velocity
-// damping of the actuators; see docs/crosscheck.md.
+// by about a millimetre under load) and pyramidal friction cones; see docs/crosscheck.md.
 //
 // The compiled model is built once per SimModel and copied per trial (each trial's options set
 // the step, iterations, friction, masses and gravity on its copy). Deterministic: the same

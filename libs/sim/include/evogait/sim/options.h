@@ -32,12 +32,30 @@ struct PhysicsOptions {
 // physics step a velocity command gain * (target - angle), capped at the joint's velocity limit,
 // realised by a motor whose torque is limited by its DC motor's torque-speed line and by the
 // joint's continuous (effort) limit (servo.h; the figures and their sources in docs/simulator.md).
+// How an engine realises the servo law in each physics step (servo.h).
+enum class ServoMode {
+  // The torque that brings the joint to the commanded speed within the step for its own
+  // inertia (its subtree about the axis plus the armature), clipped to the motor's range, applied
+  // as an explicit joint torque. Both engines; the default.
+  kExplicit,
+  // Bullet only: a velocity constraint row per joint, solved together with the contacts, its
+  // impulse bounded by the motor's torque * step (the physics before the explicit servo, with
+  // armature_kg_m2 = 0). MuJoCo always uses kExplicit.
+  kConstraint,
+};
+std::string_view ToString(ServoMode m);
+ServoMode ServoModeFromString(std::string_view s, std::string_view path);
+
 struct ServoOptions {
   double control_rate_hz = 100.0;   // how often targets are updated (the Nao's DCM runs 100 Hz)
   double position_gain_per_s = 50.0;
   double effort_scale = 1.0;        // multiplies every joint's torque limits
   bool torque_speed_limit = true;   // false: the full effort limit at any speed (the old model)
   double gearbox_efficiency = 0.7;  // share of the motor's stall torque that reaches the joint
+  ServoMode mode = ServoMode::kExplicit;
+  // Rotor inertia reflected through the gearbox on every actuated joint (kg·m²), in both
+  // engines (docs/simulator.md "The servo").
+  double armature_kg_m2 = 0.02;
 };
 
 enum class FitnessPreset {

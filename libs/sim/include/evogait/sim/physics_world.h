@@ -1,8 +1,9 @@
-// The Bullet engine (engine.h): a btMultiBody Nao standing on a flat ground, with one motor per
-// actuated joint that realises the servo law (servo.h) as an implicit velocity constraint with
-// its impulse capped at the motor's torque bound * step, a hard stop at each joint's limits, and
-// the two legs colliding with each other. Created per trial, stepped, thrown away; it only reads
-// the shared SimModel. Bullet stays behind this interface.
+// The Bullet engine (engine.h): a btMultiBody Nao standing on a flat ground, with a rotor
+// inertia (armature) on each actuated joint, a servo per joint that realises the servo law
+// (servo.h) as an explicit torque (ServoMode::kExplicit, the default, as the MuJoCo engine does)
+// or as a velocity constraint row solved with the contacts (kConstraint), a hard stop at each
+// joint's limits, and the two legs colliding with each other. Created per trial, stepped, thrown
+// away; it only reads the shared SimModel. Bullet stays behind this interface.
 #pragma once
 
 #include <array>
@@ -43,11 +44,6 @@ class PhysicsWorld : public Engine {
   std::vector<Eigen::Isometry3d> BodyPoses() const override;
   Eigen::Vector3d TorsoLinearVelocity() const override;
   Eigen::Vector3d TorsoAngularVelocity() const override;
-
-  // For benchmarks: `sets` more motor rows on every joint, each bounded to 1e-9 N·s, so that
-  // the solver does the work of that many more servo rows while the motion stays that of the
-  // servos (speed_bench's "motor rows" section measures what the servo rows cost).
-  void AddProbeMotorRows(int sets);
 
  private:
   struct Impl;
