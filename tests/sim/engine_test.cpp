@@ -191,6 +191,34 @@ TEST(EnginesAgree, JointsFollowTheSameTargetsAlike) {
   EXPECT_LT(std::sqrt(sum / n), 0.01);
 }
 
+// The explicit servo's torque for a joint is its inertia (the diagonal of the joint-space mass
+// matrix) times the speed change over the step. Bullet sums each joint's subtree itself;
+// MuJoCo takes the diagonal from its own mass matrix. One small target offset on one joint at a
+// time, in zero gravity with no armature, so the subtree's inertia is all there is: the first
+// step's torques agree to 1 % on every joint of the whole-body model.
+TEST(EnginesAgree, ExplicitServoTorquesAgreeOnEveryJoint) {
+  static const auto whole = SimModel::LoadFile(SimModel::DefaultUrdfPath(), Scope::kWholeBody);
+  PhysicsOptions p;
+  p.gravity_mps2 = 0.0;
+  ServoOptions servo;
+  servo.armature_kg_m2 = 0.0;
+  const std::vector<double> posture = whole->Posture(gait::NeutralPosture());
+  for (std::size_t b = 1; b < posture.size(); ++b) {
+    double torque[2] = {0.0, 0.0};
+    for (int e = 0; e < 2; ++e) {
+      auto w = MakeEngine(e == 0 ? EngineKind::kBullet : EngineKind::kMujoco, *whole, p, servo);
+      w->Place(gait::NeutralPosture());
+      std::vector<double> targets = posture;
+      targets[b] += 2e-5;
+      w->SetBodyTargets(targets);
+      w->Step();
+      torque[e] = w->BodyMotorTorques()[b];
+    }
+    EXPECT_GT(std::fabs(torque[1]), 0.0) << whole->tree().bodies[b].name;
+    EXPECT_NEAR(torque[0], torque[1], 0.01 * std::fabs(torque[1])) << whole->tree().bodies[b].name;
+  }
+}
+
 // The whole-body model (every revolute joint actuated) stands in both engines with its arms
 // holding their posture; each body pose agrees with forward kinematics from the reported
 // joint angles, and the feet's poses carry the sole corners the engine reports.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "evogait/gait/cpg.h"
 
 #include "sim_test_util.h"

@@ -295,7 +295,8 @@ void PhysicsWorld::Impl::JointInertias() {
     const btMultibodyLink& link = body->getLink(k - 1);
     const btTransform& t = link.m_cachedWorldTransform;
     const Eigen::Vector3d a = ToEigen(t.getBasis() * link.getAxisTop(0)).normalized();
-    const Eigen::Vector3d p = ToEigen(t.getOrigin() - t.getBasis() * link.m_eVector);
+    const Eigen::Vector3d p =
+        ToEigen(t.getOrigin() - t.getBasis() * link.m_dVector);  // pivot to COM
     // Parallel axis from the origin to p: I_p = I_O + (M |p|^2 - 2 h.p) 1 - (M p p^T - h p^T - p
     // h^T).
     const double mass = sub_mass[kb];
