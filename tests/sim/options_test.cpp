@@ -60,6 +60,9 @@ TEST(TrialOptions, ErrorsNameTheField) {
             std::string::npos);
   EXPECT_NE(ErrorOf(R"({"servo": {"armature_kg_m2": -0.01}})").find("trial.servo.armature_kg_m2"),
             std::string::npos);
+  EXPECT_NE(
+      ErrorOf(R"({"engine": "mujoco", "servo": {"mode": "constraint"}})").find("trial.servo.mode"),
+      std::string::npos);
 }
 
 // The servo's mode and armature: the explicit servo with 0.02 kg·m² by default (docs/simulator.md),

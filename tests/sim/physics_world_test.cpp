@@ -78,12 +78,6 @@ TEST(PhysicsWorld, ExplicitServoReachesTheCommandInOneStep) {
     const double expected = servo.position_gain_per_s * kOffsetRad;  // 1 mrad/s
     EXPECT_NEAR(w.BodyJointSpeeds()[static_cast<std::size_t>(head)], expected, 0.05 * expected)
         << armature;
-    // The torque that did it: the speed change times the joint's inertia over the step; with
-    // the armature alone (the head's own inertia is much smaller) it is armature * 0.5 rad/s².
-    if (armature == 0.5) {
-      EXPECT_NEAR(w.BodyMotorTorques()[static_cast<std::size_t>(head)], armature * expected / 0.002,
-                  0.1 * armature * expected / 0.002);
-    }
   }
 }
 

@@ -26,7 +26,7 @@ using sim::SimModel;
 // gravity, and every evolved gait fell (docs/crosscheck.md). With this motor the two engines'
 // joints agree to 0.003 rad RMS.
 // The actuated joints' rotor inertia (armature) is the servo options' armature_kg_m2, set per
-// world; the compiled model carries the default. Without it, MuJoCo's stiff servos on the light
+// world on its copy of the compiled model. Without it, MuJoCo's stiff servos on the light
 // feet chatter against the soft contacts (docs/crosscheck.md).
 
 // Time constant of the joint limits' constraint (s): MuJoCo's default, 0.02 s, let the knee of a
@@ -234,7 +234,7 @@ class MujocoWorld : public sim::Engine {
       m_->actuator_forcerange[2 * a + 1] = range.upper_n_m;
       // The torque that brings the joint to the commanded speed within this step, given its
       // own inertia (the diagonal of the joint-space mass matrix, armature included), inside the
-      // motor's range: what Bullet's motor constraint solves for.
+      // motor's range: what Bullet's explicit servo gives.
       const double inertia = d_->qM[m_->dof_Madr[dof_[b]]];
       d_->ctrl[a] = std::clamp(inertia * (v - w) / m_->opt.timestep, range.lower_n_m, range.upper_n_m);
     }
@@ -402,6 +402,11 @@ std::string MujocoModelXml(const SimModel& model, bool leg_collisions) {
 
 std::unique_ptr<sim::Engine> MakeMujocoWorld(const SimModel& model, const sim::PhysicsOptions& physics,
                                              const sim::ServoOptions& servo) {
+  // A robust condition can switch a trial to MuJoCo after its options were validated.
+  if (servo.mode == sim::ServoMode::kConstraint)
+    throw Error(ErrorCode::kInvalidArgument,
+                "trial.servo.mode: \"constraint\" is Bullet's only; the MuJoCo engine has the "
+                "explicit servo");
   return std::make_unique<MujocoWorld>(model, physics, servo);
 }
 

@@ -80,6 +80,10 @@ void Validate(const TrialOptions& o) {
   RequireRange(o.servo.effort_scale, 0.01, 100.0, "trial.servo.effort_scale");
   RequireRange(o.servo.gearbox_efficiency, 0.05, 1.0, "trial.servo.gearbox_efficiency");
   RequireRange(o.servo.armature_kg_m2, 0.0, 1.0, "trial.servo.armature_kg_m2");
+  if (o.engine == EngineKind::kMujoco && o.servo.mode == ServoMode::kConstraint)
+    ThrowInvalid(
+        "trial.servo.mode: \"constraint\" is Bullet's only; the MuJoCo engine has the explicit "
+        "servo");
   if (1.0 / o.servo.control_rate_hz < o.physics.time_step_s * (1.0 - 1e-9))
     ThrowInvalid("trial.servo.control_rate_hz: the control period is shorter than the physics step");
   RequireRange(o.fitness.speed_weight, 0.0, 1e6, "trial.fitness.speed_weight");

@@ -76,13 +76,14 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> stops;
   std::vector<Eigen::Isometry3d> com_in_body;  // principal COM frame in each body's frame
   std::vector<double> targets;                 // index = body
-  std::vector<double> torques;  // index = body - 1: kExplicit's torques of the last step
+  std::vector<double> torques_n_m;  // index = body - 1: kExplicit's torques_n_m of the last step
   btVector3 torso_force{0, 0, 0};
   // kExplicit's joint-space inertia diagonal, per joint (index = body - 1); scratch per step.
-  std::vector<double> joint_inertia;
-  std::vector<Eigen::Matrix3d> sub_inertia;  // index = body: the subtree's inertia about the origin
-  std::vector<Eigen::Vector3d> sub_moment;   // the subtree's first moment of mass
-  std::vector<double> sub_mass;
+  std::vector<double> joint_inertia_kg_m2;
+  std::vector<Eigen::Matrix3d>
+      sub_inertia_kg_m2;  // index = body: the subtree's inertia about the origin
+  std::vector<Eigen::Vector3d> sub_moment_kg_m;  // the subtree's first moment of mass
+  std::vector<double> sub_mass_kg;
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
 
@@ -103,7 +104,7 @@ struct PhysicsWorld::Impl {
   // The servo torque of body b's joint in the last step.
   double JointTorque(int b) const {
     const auto i = static_cast<std::size_t>(b - 1);
-    if (servo.mode == ServoMode::kExplicit) return torques[i];
+    if (servo.mode == ServoMode::kExplicit) return torques_n_m[i];
     return double(motors[i]->getAppliedImpulse(0)) / physics.time_step_s;
   }
   void SyncTransforms() {
@@ -236,11 +237,11 @@ void PhysicsWorld::Impl::Build() {
   }
 
   targets.assign(bodies.size(), 0.0);
-  torques.assign(static_cast<std::size_t>(links), 0.0);
-  joint_inertia.assign(static_cast<std::size_t>(links), 0.0);
-  sub_inertia.resize(bodies.size());
-  sub_moment.resize(bodies.size());
-  sub_mass.resize(bodies.size());
+  torques_n_m.assign(static_cast<std::size_t>(links), 0.0);
+  joint_inertia_kg_m2.assign(static_cast<std::size_t>(links), 0.0);
+  sub_inertia_kg_m2.resize(bodies.size());
+  sub_moment_kg_m.resize(bodies.size());
+  sub_mass_kg.resize(bodies.size());
   if (servo.mode == ServoMode::kConstraint) motors.resize(static_cast<std::size_t>(links));
   for (int i = 1; i <= links; ++i) {
     const auto& lim = model.limits()[static_cast<std::size_t>(i)];
@@ -263,7 +264,9 @@ void PhysicsWorld::Impl::Build() {
 // Each joint's entry on the diagonal of the joint-space mass matrix: the inertia of the bodies
 // beyond it about its axis (composite-rigid-body), plus its armature. The subtrees are summed
 // leaves first (bodies are numbered parents first) as mass, first moment and inertia about the
-// world origin; each joint then moves its subtree's inertia to its own pivot.
+// world origin; each joint then moves its subtree's inertia to its own pivot. The poses are the
+// links' cached transforms, which Bullet refreshes before it integrates the positions, so the
+// inertia is that of the pose one step old, as MuJoCo's mass matrix in its backend is.
 void PhysicsWorld::Impl::JointInertias() {
   const int links = body->getNumLinks();
   for (int k = links; k >= 1; --k) {
@@ -277,18 +280,18 @@ void PhysicsWorld::Impl::JointInertias() {
     const Eigen::Vector3d d = ToEigen(link.m_inertiaLocal);
     const Eigen::Vector3d c = ToEigen(t.getOrigin());
     const double m = link.m_mass;
-    sub_mass[kb] = m;
-    sub_moment[kb] = m * c;
-    sub_inertia[kb] = r * d.asDiagonal() * r.transpose() +
-                      m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    sub_mass_kg[kb] = m;
+    sub_moment_kg_m[kb] = m * c;
+    sub_inertia_kg_m2[kb] = r * d.asDiagonal() * r.transpose() +
+                            m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   }
   for (int k = links; k >= 1; --k) {
     const auto kb = static_cast<std::size_t>(k);
     const auto p = static_cast<std::size_t>(model.tree().bodies[kb].parent);
     if (p == 0) continue;
-    sub_mass[p] += sub_mass[kb];
-    sub_moment[p] += sub_moment[kb];
-    sub_inertia[p] += sub_inertia[kb];
+    sub_mass_kg[p] += sub_mass_kg[kb];
+    sub_moment_kg_m[p] += sub_moment_kg_m[kb];
+    sub_inertia_kg_m2[p] += sub_inertia_kg_m2[kb];
   }
   for (int k = 1; k <= links; ++k) {
     const auto kb = static_cast<std::size_t>(k);
@@ -299,12 +302,13 @@ void PhysicsWorld::Impl::JointInertias() {
         ToEigen(t.getOrigin() - t.getBasis() * link.m_dVector);  // pivot to COM
     // Parallel axis from the origin to p: I_p = I_O + (M |p|^2 - 2 h.p) 1 - (M p p^T - h p^T - p
     // h^T).
-    const double mass = sub_mass[kb];
-    const Eigen::Vector3d& h = sub_moment[kb];
+    const double mass = sub_mass_kg[kb];
+    const Eigen::Vector3d& h = sub_moment_kg_m[kb];
     const Eigen::Matrix3d ip =
-        sub_inertia[kb] + (mass * p.squaredNorm() - 2.0 * h.dot(p)) * Eigen::Matrix3d::Identity() -
+        sub_inertia_kg_m2[kb] +
+        (mass * p.squaredNorm() - 2.0 * h.dot(p)) * Eigen::Matrix3d::Identity() -
         (mass * p * p.transpose() - h * p.transpose() - p * h.transpose());
-    joint_inertia[kb - 1] = a.dot(ip * a) + servo.armature_kg_m2;
+    joint_inertia_kg_m2[kb - 1] = a.dot(ip * a) + servo.armature_kg_m2;
   }
 }
 
@@ -357,9 +361,10 @@ void PhysicsWorld::Step() {
       // The torque that reaches the commanded speed within the step for the joint's own
       // inertia, inside the motor's range, as the MuJoCo engine does.
       const auto range = ServoTorqueRange(lim, im.servo, w);
-      const double tau = std::clamp(im.joint_inertia[b - 1] * (v - w) / im.physics.time_step_s,
-                                    range.lower_n_m, range.upper_n_m);
-      im.torques[b - 1] = tau;
+      const double tau =
+          std::clamp(im.joint_inertia_kg_m2[b - 1] * (v - w) / im.physics.time_step_s,
+                     range.lower_n_m, range.upper_n_m);
+      im.torques_n_m[b - 1] = tau;
       im.body->addJointTorque(i, btScalar(tau));
       continue;
     }
@@ -394,7 +399,8 @@ gait::LegTargets PhysicsWorld::JointSpeeds() const {
 
 gait::LegTargets PhysicsWorld::MotorTorques() const {
   const auto& im = *impl_;
-  if (time_s_ == 0.0) return gait::LegTargets{};  // Bullet allocates the motor rows at the first step
+  if (time_s_ == 0.0)
+    return gait::LegTargets{};  // no step yet (the motor rows exist from the first)
   return PerLegJoint(im.model, [&](int b) { return im.JointTorque(b); });
 }
 
@@ -428,7 +434,7 @@ std::vector<double> PhysicsWorld::BodyJointSpeeds() const {
 std::vector<double> PhysicsWorld::BodyMotorTorques() const {
   const auto& im = *impl_;
   std::vector<double> out(im.targets.size(), 0.0);
-  if (time_s_ == 0.0) return out;  // Bullet allocates the motor rows at the first step
+  if (time_s_ == 0.0) return out;  // no step yet (the motor rows exist from the first)
   for (std::size_t b = 1; b < out.size(); ++b) out[b] = im.JointTorque(static_cast<int>(b));
   return out;
 }

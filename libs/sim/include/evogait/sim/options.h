@@ -28,10 +28,6 @@ struct PhysicsOptions {
   bool leg_collisions = true;  // feet, shins and thighs of one leg collide with the other's
 };
 
-// Joint servos like the Nao's: a position target held between control ticks, and inside every
-// physics step a velocity command gain * (target - angle), capped at the joint's velocity limit,
-// realised by a motor whose torque is limited by its DC motor's torque-speed line and by the
-// joint's continuous (effort) limit (servo.h; the figures and their sources in docs/simulator.md).
 // How an engine realises the servo law in each physics step (servo.h).
 enum class ServoMode {
   // The torque that brings the joint to the commanded speed within the step for its own
@@ -40,12 +36,16 @@ enum class ServoMode {
   kExplicit,
   // Bullet only: a velocity constraint row per joint, solved together with the contacts, its
   // impulse bounded by the motor's torque * step (the physics before the explicit servo, with
-  // armature_kg_m2 = 0). MuJoCo always uses kExplicit.
+  // armature_kg_m2 = 0). The MuJoCo engine refuses it.
   kConstraint,
 };
 std::string_view ToString(ServoMode m);
 ServoMode ServoModeFromString(std::string_view s, std::string_view path);
 
+// Joint servos like the Nao's: a position target held between control ticks, and inside every
+// physics step a velocity command gain * (target - angle), capped at the joint's velocity limit,
+// realised by a motor whose torque is limited by its DC motor's torque-speed line and by the
+// joint's continuous (effort) limit (servo.h; the figures and their sources in docs/simulator.md).
 struct ServoOptions {
   double control_rate_hz = 100.0;   // how often targets are updated (the Nao's DCM runs 100 Hz)
   double position_gain_per_s = 50.0;
@@ -54,7 +54,7 @@ struct ServoOptions {
   double gearbox_efficiency = 0.7;  // share of the motor's stall torque that reaches the joint
   ServoMode mode = ServoMode::kExplicit;
   // Rotor inertia reflected through the gearbox on every actuated joint (kg·m²), in both
-  // engines (docs/simulator.md "The servo").
+  // engines (docs/simulator.md "Servos").
   double armature_kg_m2 = 0.02;
 };
 
