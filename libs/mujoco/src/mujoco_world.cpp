@@ -403,10 +403,7 @@ std::string MujocoModelXml(const SimModel& model, bool leg_collisions) {
 std::unique_ptr<sim::Engine> MakeMujocoWorld(const SimModel& model, const sim::PhysicsOptions& physics,
                                              const sim::ServoOptions& servo) {
   // A robust condition can switch a trial to MuJoCo after its options were validated.
-  if (servo.mode == sim::ServoMode::kConstraint)
-    throw Error(ErrorCode::kInvalidArgument,
-                "trial.servo.mode: \"constraint\" is Bullet's only; the MuJoCo engine has the "
-                "explicit servo");
+  sim::RequireServoForEngine(sim::EngineKind::kMujoco, servo);
   return std::make_unique<MujocoWorld>(model, physics, servo);
 }
 

@@ -56,6 +56,13 @@ ServoMode ServoModeFromString(std::string_view s, std::string_view path) {
                "\" (expected \"explicit\" or \"constraint\")");
 }
 
+void RequireServoForEngine(EngineKind engine, const ServoOptions& servo) {
+  if (engine == EngineKind::kMujoco && servo.mode == ServoMode::kConstraint)
+    ThrowInvalid(
+        "trial.servo.mode: \"constraint\" is Bullet's only; the MuJoCo engine has the explicit "
+        "servo");
+}
+
 void Validate(const TrialOptions& o) {
   RequireRange(o.duration_s, 0.01, 600.0, "trial.duration_s");
   RequireRange(o.settle_s, 0.0, 10.0, "trial.settle_s");
@@ -80,10 +87,7 @@ void Validate(const TrialOptions& o) {
   RequireRange(o.servo.effort_scale, 0.01, 100.0, "trial.servo.effort_scale");
   RequireRange(o.servo.gearbox_efficiency, 0.05, 1.0, "trial.servo.gearbox_efficiency");
   RequireRange(o.servo.armature_kg_m2, 0.0, 1.0, "trial.servo.armature_kg_m2");
-  if (o.engine == EngineKind::kMujoco && o.servo.mode == ServoMode::kConstraint)
-    ThrowInvalid(
-        "trial.servo.mode: \"constraint\" is Bullet's only; the MuJoCo engine has the explicit "
-        "servo");
+  RequireServoForEngine(o.engine, o.servo);
   if (1.0 / o.servo.control_rate_hz < o.physics.time_step_s * (1.0 - 1e-9))
     ThrowInvalid("trial.servo.control_rate_hz: the control period is shorter than the physics step");
   RequireRange(o.fitness.speed_weight, 0.0, 1e6, "trial.fitness.speed_weight");

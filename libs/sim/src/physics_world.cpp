@@ -39,6 +39,12 @@ btTransform ToBt(const Eigen::Isometry3d& t) {
 }
 Eigen::Vector3d ToEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Quaterniond ToEigen(const btQuaternion& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+Eigen::Matrix3d ToEigen(const btMatrix3x3& m) {
+  Eigen::Matrix3d r;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) r(a, b) = m[a][b];
+  return r;
+}
 
 // The principal frame of a body's inertia: rotation R (columns = principal axes, right-handed)
 // and the diagonal inertia in it. Bullet multibody links take a diagonal inertia in the link's
@@ -273,10 +279,7 @@ void PhysicsWorld::Impl::JointInertias() {
     const auto kb = static_cast<std::size_t>(k);
     const btMultibodyLink& link = body->getLink(k - 1);
     const btTransform& t = link.m_cachedWorldTransform;
-    const btMatrix3x3& rb = t.getBasis();
-    Eigen::Matrix3d r;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) r(a, b) = rb[a][b];
+    const Eigen::Matrix3d r = ToEigen(t.getBasis());
     const Eigen::Vector3d d = ToEigen(link.m_inertiaLocal);
     const Eigen::Vector3d c = ToEigen(t.getOrigin());
     const double m = link.m_mass;

@@ -79,6 +79,10 @@ struct FitnessOptions {
 enum class EngineKind { kBullet, kMujoco };
 std::string_view ToString(EngineKind e);
 EngineKind EngineKindFromString(std::string_view s, std::string_view path);
+// Throws kInvalidArgument if the engine cannot realise the servo's mode (MuJoCo has no
+// constraint servo). Validate calls it; so does the MuJoCo engine, for robust conditions that
+// switch a trial's engine after its options were validated.
+void RequireServoForEngine(EngineKind engine, const ServoOptions& servo);
 
 struct TrialOptions {
   EngineKind engine = EngineKind::kBullet;
