@@ -7,13 +7,15 @@ measures:
   - an experiment of very short trials (so that dispatch, not physics, is the load): its
     evaluations per second, the share of the least-used worker (its evaluations over the mean),
     the evolution service's CPU time per evaluation and its peak memory, the simulators' memory;
+  - the UDP datagrams the machine sent per evaluation while the experiment ran, and the share
+    dropped for a full receive buffer (machine-wide counters of /proc/net/snmp);
   - the same experiment in one process (evogait-evolve, 2 threads): the dispatch overhead per
     evaluation is the difference of the two wall times per evaluation.
 With --profile discovery-server every process is a client of a fast-discovery-server on
 127.0.0.1 (config/dds/discovery-server.xml) instead of unicast discovery over loopback.
 
   scripts/farm_bench.py --bin build/bin [--workers 32] [--profile loopback|discovery-server]
-                        [--evaluations 2000] [--duration 0.05]
+                        [--evaluations 2000] [--duration 0.05] [--keep DIR]
 Prints one markdown table row per run (--header prints the header first).
 """
 import argparse
@@ -51,6 +53,14 @@ def proc_stat(pid):
             if line.startswith("VmHWM:"):
                 hwm = int(line.split()[1]) / 1024.0
     return cpu, hwm
+
+
+def udp_counters():
+    """(datagrams sent, datagrams dropped for a full receive buffer) by this machine's UDP so far."""
+    with open("/proc/net/snmp") as f:
+        rows = [line.split() for line in f if line.startswith("Udp:")]
+    named = dict(zip(rows[0][1:], rows[1][1:]))
+    return int(named["OutDatagrams"]), int(named["RcvbufErrors"])
 
 
 def config(evaluations, duration_s, seed):
@@ -144,6 +154,7 @@ def run_farm(args, tmp):
         seen_s = time.monotonic() - t0 if seen else float("nan")
 
         cpu0, _ = proc_stat(evo.pid)
+        udp0 = udp_counters()
         exp = http("POST", base + "/experiments", config(args.evaluations, args.duration, 7))
         eid = exp["id"]
 
@@ -155,6 +166,7 @@ def run_farm(args, tmp):
         if not wait_for(done, 1800, 0.2):
             raise SystemExit(f"farm_bench: the experiment did not finish; logs in {tmp}")
         cpu1, evo_mib = proc_stat(evo.pid)
+        udp1 = udp_counters()
         sim_mib = sorted(proc_stat(p.pid)[1] for p in sims)
         rate, per_worker = stored(db, eid)
         n = sum(per_worker.values())
@@ -165,6 +177,8 @@ def run_farm(args, tmp):
             "workers_used": sum(1 for c in counts if c > 0),
             "evo_cpu_ms": 1000.0 * (cpu1 - cpu0) / n if n else 0.0,
             "evo_mib": evo_mib, "sim_mib": sim_mib[len(sim_mib) // 2],
+            "datagrams": (udp1[0] - udp0[0]) / n if n else 0.0,
+            "dropped": (udp1[1] - udp0[1]) / max(1, udp1[0] - udp0[0]),
         }
     finally:
         for p in reversed(procs):
@@ -191,6 +205,7 @@ def main():
     ap.add_argument("--evaluations", type=int, default=2000)
     ap.add_argument("--duration", type=float, default=0.05)
     ap.add_argument("--header", action="store_true")
+    ap.add_argument("--keep", metavar="DIR", help="write the logs and databases to DIR and keep them")
     args = ap.parse_args()
     for b in ("evogait-evolution", "evogait-gateway", "evogait-simulator", "evogait-evolve"):
         if not os.access(os.path.join(args.bin, b), os.X_OK):
@@ -202,15 +217,20 @@ def main():
         raise SystemExit("farm_bench: --workers >= 1, --evaluations >= 50 and --duration in [0.01, 600] s")
     if args.header:
         print("| DDS discovery | workers | all seen after | eval/s (in one process, 2 threads) | least-used worker's share "
-              "| dispatch overhead per evaluation | evolution service: CPU per evaluation, peak memory | simulator: peak memory |")
-        print("|---|---|---|---|---|---|---|---|")
-    with tempfile.TemporaryDirectory(prefix="evogait-farm-") as tmp:
-        local = run_local(args, tmp)
-        r = run_farm(args, tmp)
+              "| dispatch overhead per evaluation | evolution service: CPU per evaluation, peak memory | simulator: peak memory "
+              "| UDP datagrams per evaluation (dropped) |")
+        print("|---|---|---|---|---|---|---|---|---|")
+    if args.keep:
+        os.makedirs(args.keep, exist_ok=True)
+        local, r = run_local(args, args.keep), run_farm(args, args.keep)
+    else:
+        with tempfile.TemporaryDirectory(prefix="evogait-farm-") as tmp:
+            local, r = run_local(args, tmp), run_farm(args, tmp)
     overhead_ms = 1000.0 * (1.0 / r["rate"] - 1.0 / local) if r["rate"] > 0 and local > 0 else float("nan")
     print(f"| {args.profile} | {args.workers} | {r['seen_s']:.1f} s | {r['rate']:.0f} ({local:.0f}) | "
           f"{100 * r['least_share']:.0f} % ({r['workers_used']} of {args.workers} used) | {overhead_ms:.2f} ms | "
-          f"{r['evo_cpu_ms']:.2f} ms, {r['evo_mib']:.0f} MiB | {r['sim_mib']:.0f} MiB |")
+          f"{r['evo_cpu_ms']:.2f} ms, {r['evo_mib']:.0f} MiB | {r['sim_mib']:.0f} MiB | "
+          f"{r['datagrams']:.0f} ({100 * r['dropped']:.1f} %) |")
     sys.stdout.flush()
 
 

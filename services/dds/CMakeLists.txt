@@ -38,6 +38,7 @@ target_link_libraries(evogait_ros2_msgs PUBLIC fastrtps fastcdr)
 add_library(evogait_dds
   src/participant.cpp
   src/convert.cpp
+  src/worker_filter.cpp
 )
 target_include_directories(evogait_dds PUBLIC include)
 target_link_libraries(evogait_dds PUBLIC evogait_msgs evogait_sim_core)

@@ -47,12 +47,18 @@ WorkerApp::WorkerApp(WorkerConfig config, std::shared_ptr<const sim::SimModel> m
   started_s_ = NowS();
   pool_ = std::make_unique<ThreadPool>(config_.threads);
   dds_ = std::make_unique<Dds>(config_.worker_id);
-  dds_->requests = std::make_unique<dds::Reader<msg::EvaluationRequest, msg::EvaluationRequestPubSubType>>(
-      dds_->participant, dds::topics::kEvaluationRequest, dds::QosClass::kReliable,
-      [this](const msg::EvaluationRequest& r, const eprosima::fastdds::dds::SampleInfo&) {
-        if (r.worker_id() != config_.worker_id) return;  // addressed to another worker
-        pool_->Submit([this, request = r] { RunRequest(&request); });
-      });
+  dds_->requests =
+      std::make_unique<dds::Reader<msg::EvaluationRequest, msg::EvaluationRequestPubSubType>>(
+          dds_->participant,
+          dds_->participant.WorkerTopicFor<msg::EvaluationRequestPubSubType>(
+              dds::topics::kEvaluationRequest, config_.worker_id),
+          dds::QosClass::kReliable,
+          [this](const msg::EvaluationRequest& r, const eprosima::fastdds::dds::SampleInfo&) {
+            // The filtered topic passes only this worker's requests (dds/worker_filter.h); checked
+            // again in case a writer of another implementation sends everything unfiltered.
+            if (r.worker_id() != config_.worker_id) return;
+            pool_->Submit([this, request = r] { RunRequest(&request); });
+          });
 }
 
 WorkerApp::~WorkerApp() {

@@ -1,5 +1,7 @@
 #include "evogait/dds/participant.h"
 
+#include <limits>
+
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -88,6 +90,11 @@ Participant::Participant(const std::string& name, int domain_id) {
   pq.name(name);
   participant_ = factory->create_participant(static_cast<DomainId_t>(domain_id), pq);
   if (!participant_) throw Error(ErrorCode::kInternal, "dds: cannot create the domain participant (check FASTRTPS_DEFAULT_PROFILES_FILE)");
+  // Registered before any endpoint: a writer filters for a discovered reader of this class only
+  // if its own participant knows the class.
+  if (participant_->register_content_filter_factory(
+          kWorkerFilterClass, &WorkerFilterFactory::Instance()) != ReturnCode_t::RETCODE_OK)
+    throw Error(ErrorCode::kInternal, "dds: cannot register the worker filter");
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw Error(ErrorCode::kInternal, "dds: cannot create publisher or subscriber");
@@ -102,12 +109,17 @@ Participant::~Participant() {
 DataWriter* Participant::CreateWriter(Topic* topic, QosClass qos) {
   DataWriterQos wq = CodedWriterQos(qos);
   if (profiles_loaded_) publisher_->get_datawriter_qos_from_profile(ProfileName(qos, true), wq);
+  // Fast DDS filters on the writer side for at most 32 readers by default; a farm has more.
+  wq.writer_resource_limits().reader_filters_allocation =
+      eprosima::fastrtps::ResourceLimitedContainerConfig(0, std::numeric_limits<std::size_t>::max(),
+                                                         1);
   DataWriter* w = publisher_->create_datawriter(topic, wq);
   if (!w) throw Error(ErrorCode::kInternal, "dds: cannot create a writer on " + topic->get_name() + " (inconsistent QoS?)");
   return w;
 }
 
-DataReader* Participant::CreateReader(Topic* topic, QosClass qos, DataReaderListener* listener) {
+DataReader* Participant::CreateReader(TopicDescription* topic, QosClass qos,
+                                      DataReaderListener* listener) {
   DataReaderQos rq = CodedReaderQos(qos);
   if (profiles_loaded_) subscriber_->get_datareader_qos_from_profile(ProfileName(qos, false), rq);
   DataReader* r = subscriber_->create_datareader(topic, rq, listener);

@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <functional>
@@ -20,6 +21,7 @@
 #include <string>
 
 #include "evogait/common/error.h"
+#include "evogait/dds/worker_filter.h"
 
 namespace evogait::dds {
 
@@ -68,9 +70,27 @@ class Participant {
     topics_[name] = t;
     return t;
   }
+  // The topic `name` seen through the worker filter (worker_filter.h): only the samples
+  // addressed to `worker_id` reach a reader on it. Created once per topic and worker.
+  template <typename P>
+  eprosima::fastdds::dds::TopicDescription* WorkerTopicFor(const std::string& name,
+                                                           const std::string& worker_id) {
+    eprosima::fastdds::dds::Topic* related = TopicFor<P>(name);
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::string filtered = name + "|worker=" + worker_id;
+    auto it = filtered_.find(filtered);
+    if (it != filtered_.end()) return it->second;
+    auto* t = participant_->create_contentfilteredtopic(filtered, related, "worker_id = %0",
+                                                        {worker_id}, kWorkerFilterClass);
+    if (!t) throw Error(ErrorCode::kInternal, "dds: cannot create the filtered topic " + filtered);
+    filtered_[filtered] = t;
+    return t;
+  }
+  // Every writer filters for any number of readers on the writer side (worker_filter.h).
   eprosima::fastdds::dds::DataWriter* CreateWriter(eprosima::fastdds::dds::Topic* topic, QosClass qos);
-  eprosima::fastdds::dds::DataReader* CreateReader(eprosima::fastdds::dds::Topic* topic, QosClass qos,
-                                                   eprosima::fastdds::dds::DataReaderListener* listener);
+  eprosima::fastdds::dds::DataReader* CreateReader(
+      eprosima::fastdds::dds::TopicDescription* topic, QosClass qos,
+      eprosima::fastdds::dds::DataReaderListener* listener);
   // Whether the XML profiles were found (false: coded QoS and Fast DDS's default transports).
   bool profiles_loaded() const { return profiles_loaded_; }
 
@@ -80,6 +100,7 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;
   std::mutex mutex_;
   bool profiles_loaded_ = false;
 };
@@ -118,8 +139,11 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
  public:
   using Callback = std::function<void(const T&, const eprosima::fastdds::dds::SampleInfo&)>;
   Reader(Participant& p, const std::string& topic, QosClass qos, Callback cb)
+      : Reader(p, p.TopicFor<P>(topic), qos, std::move(cb)) {}
+  // A reader on a filtered topic (Participant::WorkerTopicFor).
+  Reader(Participant& p, eprosima::fastdds::dds::TopicDescription* topic, QosClass qos, Callback cb)
       : callback_(std::move(cb)), subscriber_(p.subscriber()) {
-    reader_ = p.CreateReader(p.TopicFor<P>(topic), qos, this);
+    reader_ = p.CreateReader(topic, qos, this);
   }
   // The DataReader goes first: its listener (this object) must not be called once destroyed.
   ~Reader() override {
