@@ -41,7 +41,7 @@ RUN mkdir -p /usr/share/man/man1 \
 WORKDIR /src
 COPY CMakeLists.txt ./
 COPY third_party/ third_party/
-# Debian's Bullet source with the project's patch, in a layer of its own (cmake finds it there).
+# Debian's Bullet source with the project's patches, in a layer of its own (cmake finds it there).
 RUN third_party/bullet/fetch.sh /src/build/third_party/bullet-src
 COPY idl/ idl/
 COPY db/ db/
