@@ -222,6 +222,10 @@ def main():
         print("|---|---|---|---|---|---|---|---|---|")
     if args.keep:
         os.makedirs(args.keep, exist_ok=True)
+        # A database left by an earlier run would be opened again and its experiment 1 read.
+        for name in os.listdir(args.keep):
+            if name.startswith(("farm.sqlite", "local.sqlite")):
+                os.remove(os.path.join(args.keep, name))
         local, r = run_local(args, args.keep), run_farm(args, args.keep)
     else:
         with tempfile.TemporaryDirectory(prefix="evogait-farm-") as tmp:

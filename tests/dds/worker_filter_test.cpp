@@ -3,11 +3,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <sys/wait.h>
+
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
 #include <cstdlib>
 #include <fastdds/dds/core/StackAllocatedSequence.hpp>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -23,6 +27,11 @@ using eprosima::fastrtps::rtps::SerializedPayload_t;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
+
+void UseLoopbackProfile() {
+  setenv("FASTRTPS_DEFAULT_PROFILES_FILE",
+         (std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/config/dds/loopback.xml").c_str(), 1);
+}
 
 msg::EvaluationRequest Request(const std::string& request_id, const std::string& worker_id) {
   msg::EvaluationRequest r;
@@ -121,8 +130,7 @@ TEST(WorkerFilter, NeedsExactlyOneParameter) {
 // worker's reader is given every sample it receives, with no check of its own, so what it gets
 // is what the filtered topic passed.
 TEST(WorkerFilter, EachWorkerReaderGetsOnlyItsOwnRequests) {
-  setenv("FASTRTPS_DEFAULT_PROFILES_FILE", (std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/config/dds/loopback.xml").c_str(),
-         1);
+  UseLoopbackProfile();
   const int domain = 1 + static_cast<int>(getpid() % 200);
   std::mutex mutex;
   std::condition_variable cv;
@@ -162,4 +170,42 @@ TEST(WorkerFilter, EachWorkerReaderGetsOnlyItsOwnRequests) {
   lock.lock();
   EXPECT_EQ(got["farm-a"], (std::vector<std::string>{"r0", "r4"}));
   EXPECT_EQ(got["farm-b"], (std::vector<std::string>{"r1", "r2", "r5"}));
+}
+
+// Across processes the writer filters: the writer's process evaluates the worker filter for each
+// worker's reader and each request, and the readers still get only their own requests. (Within
+// one process, as above, Fast DDS leaves the filtering to the readers.)
+TEST(WorkerFilter, AWriterInAnotherProcessFiltersForEachWorker) {
+  UseLoopbackProfile();
+  const int domain = 1 + static_cast<int>((getpid() + 100) % 200);
+  std::mutex mutex;
+  std::map<std::string, std::vector<std::string>> got;
+  using RequestReader = ed::Reader<msg::EvaluationRequest, msg::EvaluationRequestPubSubType>;
+  std::vector<std::unique_ptr<ed::Participant>> participants;
+  std::vector<std::unique_ptr<RequestReader>> readers;
+  for (const std::string id : {"remote-a", "remote-b"}) {
+    participants.push_back(std::make_unique<ed::Participant>("worker-filter-test-" + id, domain));
+    ed::Participant& p = *participants.back();
+    readers.push_back(std::make_unique<RequestReader>(
+        p, p.WorkerTopicFor<msg::EvaluationRequestPubSubType>(ed::topics::kEvaluationRequest, id),
+        ed::QosClass::kReliable, [&, id](const msg::EvaluationRequest& r, const auto&) {
+          std::lock_guard<std::mutex> lock(mutex);
+          got[id].push_back(r.request_id());
+        }));
+  }
+  const std::string command = std::string(WORKER_FILTER_WRITER) + " " + std::to_string(domain) +
+                              " 2 remote-a remote-b remote-b remote-c";
+  FILE* out = popen(command.c_str(), "r");
+  ASSERT_NE(out, nullptr);
+  unsigned long long evaluations = 0;
+  const int read = std::fscanf(out, "%llu", &evaluations);
+  const int status = pclose(out);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command;
+  ASSERT_EQ(read, 1);
+  // Four requests, each evaluated for both readers (more if a sample was sent again).
+  EXPECT_GE(evaluations, 8u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_EQ(got["remote-a"], (std::vector<std::string>{"remote-0"}));
+  EXPECT_EQ(got["remote-b"], (std::vector<std::string>{"remote-1", "remote-2"}));
 }

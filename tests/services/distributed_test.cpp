@@ -158,6 +158,15 @@ TEST_F(Distributed, ExperimentsShareTheWorkers) {
 
 // SIGTERM stops every service cleanly (exit 0) while they exchange heartbeats; no listener
 // runs after its reader is gone.
+// A worker id is the worker filter's parameter, which discovery carries in 255 bytes: a longer
+// one would get no request at all, so the simulator refuses it at the start.
+TEST_F(Distributed, AWorkerIdLongerThanDiscoveryCarriesIsRefused) {
+  const RunResult r =
+      RunCommand(BinDir() + "/evogait-simulator --threads 1 --id " + std::string(256, 'w'));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("at most 255 bytes, not 256"), std::string::npos) << r.err;
+}
+
 TEST_F(Distributed, ServicesStopCleanlyOnSigterm) {
   for (int round = 0; round < 3; ++round) {
     ServiceProcess evolution("evogait-evolution", {"--db", db_, "--poll", "0.2"}, Log("evolution"));

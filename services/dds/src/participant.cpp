@@ -1,7 +1,5 @@
 #include "evogait/dds/participant.h"
 
-#include <limits>
-
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -110,9 +108,9 @@ DataWriter* Participant::CreateWriter(Topic* topic, QosClass qos) {
   DataWriterQos wq = CodedWriterQos(qos);
   if (profiles_loaded_) publisher_->get_datawriter_qos_from_profile(ProfileName(qos, true), wq);
   // Fast DDS filters on the writer side for at most 32 readers by default; a farm has more.
+  // Grown 32 readers at a time.
   wq.writer_resource_limits().reader_filters_allocation =
-      eprosima::fastrtps::ResourceLimitedContainerConfig(0, std::numeric_limits<std::size_t>::max(),
-                                                         1);
+      eprosima::fastrtps::ResourceLimitedContainerConfig::dynamic_allocation_configuration(32);
   DataWriter* w = publisher_->create_datawriter(topic, wq);
   if (!w) throw Error(ErrorCode::kInternal, "dds: cannot create a writer on " + topic->get_name() + " (inconsistent QoS?)");
   return w;

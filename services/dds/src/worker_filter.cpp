@@ -4,11 +4,15 @@
 #include <fastcdr/FastBuffer.h>
 #include <fastcdr/exceptions/Exception.h>
 
+#include <atomic>
+
 namespace evogait::dds {
 namespace {
 
 using eprosima::fastdds::dds::IContentFilter;
 using eprosima::fastrtps::types::ReturnCode_t;
+
+std::atomic<std::uint64_t> evaluations{0};
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wnon-virtual-dtor"  // see WorkerFilterFactory
@@ -16,6 +20,7 @@ class WorkerFilter final : public IContentFilter {
  public:
   explicit WorkerFilter(std::string worker_id) : worker_id_(std::move(worker_id)) {}
   bool evaluate(const SerializedPayload& payload, const FilterSampleInfo&, const GUID_t&) const override {
+    evaluations.fetch_add(1, std::memory_order_relaxed);
     const auto id = RequestWorkerId(payload.data, payload.length);
     return id && *id == worker_id_;
   }
@@ -27,6 +32,10 @@ class WorkerFilter final : public IContentFilter {
 #pragma GCC diagnostic pop
 
 }  // namespace
+
+std::uint64_t WorkerFilterEvaluations() {
+  return evaluations.load(std::memory_order_relaxed);
+}
 
 std::optional<std::string> RequestWorkerId(const unsigned char* data, std::size_t length) {
   if (!data || length < 4) return std::nullopt;

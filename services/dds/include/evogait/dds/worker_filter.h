@@ -12,6 +12,8 @@
 // tests/dds/worker_filter_test.cpp checks that against the generated serializer.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <fastdds/dds/topic/IContentFilterFactory.hpp>
 #include <optional>
 #include <string>
@@ -19,6 +21,13 @@
 namespace evogait::dds {
 
 inline constexpr const char* kWorkerFilterClass = "EVOGAIT_WORKER_ID";
+// Discovery carries a filter's parameters in at most 255 bytes each (Fast DDS's string_255);
+// a worker id must fit, or the writer would filter with a cut id and pass nothing.
+inline constexpr std::size_t kMaxWorkerIdBytes = 255;
+
+// How many times this process evaluated the worker filter, on either side (for tests: a
+// writer that filters evaluates it for every matched worker and request).
+std::uint64_t WorkerFilterEvaluations();
 
 // The worker_id of a serialized EvaluationRequest (its CDR payload with the encapsulation
 // header), or nothing when the payload is too short or malformed.
