@@ -134,8 +134,11 @@ if [ "$only_robustness" = 0 ]; then
 
   log "a farm of 32 simulator processes (farm_bench.py, loopback and discovery server), one SQLite writer (store_bench)"
   {
-    python3 "$EVOGAIT_ROOT/scripts/farm_bench.py" --bin "$bin" --header --workers 32 --evaluations 2000
-    python3 "$EVOGAIT_ROOT/scripts/farm_bench.py" --bin "$bin" --workers 32 --evaluations 2000 --profile discovery-server
+    # The services' logs and databases stay in the raw output (a slow run can be read afterwards).
+    python3 "$EVOGAIT_ROOT/scripts/farm_bench.py" --bin "$bin" --header --workers 32 --evaluations 2000 \
+      --keep "$out/farm-loopback"
+    python3 "$EVOGAIT_ROOT/scripts/farm_bench.py" --bin "$bin" --workers 32 --evaluations 2000 --profile discovery-server \
+      --keep "$out/farm-discovery-server"
     echo
     echo "| writer | evaluations | rate |"
     echo "|---|---|---|"
