@@ -10,7 +10,8 @@
 #   - DDS uses /etc/evogait/dds/loopback.xml by default: everything on this machine, nothing
 #     leaves it. For simulators on other machines set EVOGAIT_DDS_PROFILE to
 #     /etc/evogait/dds/lan.xml (multicast) or discovery-server.xml with EVOGAIT_DISCOVERY_SERVER;
-#   - pick an EVOGAIT_DDS_DOMAIN no other DDS application on the host uses.
+#   - pick an EVOGAIT_DDS_DOMAIN no other DDS application on the host uses, in 0-101 (above it
+#     the domain's ports fall into Linux's ephemeral port range).
 
 services:
   # Compose refuses published ports together with host networking, and an override file cannot

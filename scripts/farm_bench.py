@@ -103,7 +103,9 @@ def wait_for(pred, timeout_s, step_s=0.02):
 
 def run_farm(args, tmp):
     env = dict(os.environ)
-    env["EVOGAIT_DDS_DOMAIN"] = str(random.Random(os.getpid()).randint(100, 200))
+    # Domains above 101 put DDS's ports into Linux's ephemeral range (32768-60999), where any
+    # process's outgoing socket can take one first.
+    env["EVOGAIT_DDS_DOMAIN"] = str(random.Random(os.getpid()).randint(1, 100))
     procs = []
     if args.profile == "discovery-server":
         port = free_port()

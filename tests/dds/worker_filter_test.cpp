@@ -131,7 +131,7 @@ TEST(WorkerFilter, NeedsExactlyOneParameter) {
 // is what the filtered topic passed.
 TEST(WorkerFilter, EachWorkerReaderGetsOnlyItsOwnRequests) {
   UseLoopbackProfile();
-  const int domain = 1 + static_cast<int>(getpid() % 200);
+  const int domain = 1 + static_cast<int>(getpid() % 100);
   std::mutex mutex;
   std::condition_variable cv;
   std::map<std::string, std::vector<std::string>> got;  // worker id -> request ids received
@@ -177,7 +177,7 @@ TEST(WorkerFilter, EachWorkerReaderGetsOnlyItsOwnRequests) {
 // one process, as above, Fast DDS leaves the filtering to the readers.)
 TEST(WorkerFilter, AWriterInAnotherProcessFiltersForEachWorker) {
   UseLoopbackProfile();
-  const int domain = 1 + static_cast<int>((getpid() + 100) % 200);
+  const int domain = 1 + static_cast<int>((getpid() + 50) % 100);
   std::mutex mutex;
   std::map<std::string, std::vector<std::string>> got;
   using RequestReader = ed::Reader<msg::EvaluationRequest, msg::EvaluationRequestPubSubType>;
