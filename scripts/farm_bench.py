@@ -103,9 +103,11 @@ def wait_for(pred, timeout_s, step_s=0.02):
 
 def run_farm(args, tmp):
     env = dict(os.environ)
-    # Domains above 101 put DDS's ports into Linux's ephemeral range (32768-60999), where any
-    # process's outgoing socket can take one first.
-    env["EVOGAIT_DDS_DOMAIN"] = str(random.Random(os.getpid()).randint(1, 100))
+    # EVOGAIT_DDS_DOMAIN if set, else a domain of 1-100: above 101 DDS's ports fall into Linux's
+    # ephemeral range (32768-60999), where any process's outgoing socket can hold one first.
+    env["EVOGAIT_DDS_DOMAIN"] = os.environ.get("EVOGAIT_DDS_DOMAIN") or str(random.Random(os.getpid()).randint(1, 100))
+    with open(os.path.join(tmp, "domain.txt"), "w") as f:
+        f.write(env["EVOGAIT_DDS_DOMAIN"] + "\n")
     procs = []
     if args.profile == "discovery-server":
         port = free_port()

@@ -43,8 +43,8 @@ struct WorkerApp::Dds {
 WorkerApp::WorkerApp(WorkerConfig config, std::shared_ptr<const sim::SimModel> model)
     : config_(std::move(config)), model_(std::move(model)) {
   if (config_.worker_id.empty()) config_.worker_id = HostName() + "-" + std::to_string(getpid());
-  // The id is the worker filter's parameter, which DDS discovery carries in at most 255 bytes:
-  // a longer one would be cut there, and no request would reach the worker.
+  // The id is the worker filter's parameter, which DDS discovery carries: a longer one than
+  // kMaxWorkerIdBytes would never be matched, and no request would reach the worker.
   if (config_.worker_id.size() > dds::kMaxWorkerIdBytes)
     throw Error(ErrorCode::kInvalidArgument,
                 "--id: a worker id has at most " + std::to_string(dds::kMaxWorkerIdBytes) +

@@ -4,7 +4,7 @@
 //   worker_filter_writer DOMAIN READERS WORKER_ID...
 // Waits until READERS readers are matched, writes one request to each WORKER_ID in turn, waits
 // until every reader has acknowledged them, and prints how many times this process evaluated
-// the worker filter. Exits 1 on a timeout.
+// the worker filter as its last line, "evaluations=N". Exits 1 on a timeout.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -37,6 +37,6 @@ int main(int argc, char** argv) {
     if (!writer.Write(r)) return 1;
   }
   if (!writer.WaitForAcknowledgments(10.0)) return 1;
-  std::printf("%llu\n", static_cast<unsigned long long>(ed::WorkerFilterEvaluations()));
+  std::printf("evaluations=%llu\n", static_cast<unsigned long long>(ed::WorkerFilterEvaluations()));
   return 0;
 }

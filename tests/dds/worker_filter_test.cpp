@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "../test_domain.h"
 #include "evogait/dds/participant.h"
 #include "evogaitPubSubTypes.h"
 
@@ -131,7 +132,7 @@ TEST(WorkerFilter, NeedsExactlyOneParameter) {
 // is what the filtered topic passed.
 TEST(WorkerFilter, EachWorkerReaderGetsOnlyItsOwnRequests) {
   UseLoopbackProfile();
-  const int domain = 1 + static_cast<int>(getpid() % 100);
+  const int domain = TestDomain();
   std::mutex mutex;
   std::condition_variable cv;
   std::map<std::string, std::vector<std::string>> got;  // worker id -> request ids received
@@ -177,13 +178,15 @@ TEST(WorkerFilter, EachWorkerReaderGetsOnlyItsOwnRequests) {
 // one process, as above, Fast DDS leaves the filtering to the readers.)
 TEST(WorkerFilter, AWriterInAnotherProcessFiltersForEachWorker) {
   UseLoopbackProfile();
-  const int domain = 1 + static_cast<int>((getpid() + 50) % 100);
+  const int domain = TestDomain();
   std::mutex mutex;
   std::map<std::string, std::vector<std::string>> got;
   using RequestReader = ed::Reader<msg::EvaluationRequest, msg::EvaluationRequestPubSubType>;
   std::vector<std::unique_ptr<ed::Participant>> participants;
   std::vector<std::unique_ptr<RequestReader>> readers;
-  for (const std::string id : {"remote-a", "remote-b"}) {
+  // The longest id discovery carries (kMaxWorkerIdBytes) reaches its worker too.
+  const std::string longest(ed::kMaxWorkerIdBytes, 'L');
+  for (const std::string& id : {std::string("remote-a"), std::string("remote-b"), longest}) {
     participants.push_back(std::make_unique<ed::Participant>("worker-filter-test-" + id, domain));
     ed::Participant& p = *participants.back();
     readers.push_back(std::make_unique<RequestReader>(
@@ -193,19 +196,28 @@ TEST(WorkerFilter, AWriterInAnotherProcessFiltersForEachWorker) {
           got[id].push_back(r.request_id());
         }));
   }
-  const std::string command = std::string(WORKER_FILTER_WRITER) + " " + std::to_string(domain) +
-                              " 2 remote-a remote-b remote-b remote-c";
+  const std::string command = std::string("'")
+                                  .append(WORKER_FILTER_WRITER)
+                                  .append("' ")
+                                  .append(std::to_string(domain))
+                                  .append(" 3 remote-a remote-b remote-b remote-c ")
+                                  .append(longest);
   FILE* out = popen(command.c_str(), "r");
   ASSERT_NE(out, nullptr);
+  // The writer's last line is "evaluations=N" (Fast DDS may log lines of its own before it).
   unsigned long long evaluations = 0;
-  const int read = std::fscanf(out, "%llu", &evaluations);
+  int read = 0;
+  char line[512];
+  while (std::fgets(line, sizeof line, out))
+    read = std::sscanf(line, "evaluations=%llu", &evaluations);
   const int status = pclose(out);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command;
   ASSERT_EQ(read, 1);
-  // Four requests, each evaluated for both readers (more if a sample was sent again).
-  EXPECT_GE(evaluations, 8u);
+  // Five requests, each evaluated for the three readers (more if a sample was sent again).
+  EXPECT_GE(evaluations, 15u);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   std::lock_guard<std::mutex> lock(mutex);
   EXPECT_EQ(got["remote-a"], (std::vector<std::string>{"remote-0"}));
   EXPECT_EQ(got["remote-b"], (std::vector<std::string>{"remote-1", "remote-2"}));
+  EXPECT_EQ(got[longest], (std::vector<std::string>{"remote-4"}));
 }

@@ -156,17 +156,20 @@ TEST_F(Distributed, ExperimentsShareTheWorkers) {
   ExpectExactlyOnce(second, 18);
 }
 
-// SIGTERM stops every service cleanly (exit 0) while they exchange heartbeats; no listener
-// runs after its reader is gone.
-// A worker id is the worker filter's parameter, which discovery carries in 255 bytes: a longer
-// one would get no request at all, so the simulator refuses it at the start.
+// A worker id is the worker filter's parameter, which discovery carries: one longer than 200
+// bytes might get no request at all, so the simulator refuses it at the start.
 TEST_F(Distributed, AWorkerIdLongerThanDiscoveryCarriesIsRefused) {
-  const RunResult r =
-      RunCommand(BinDir() + "/evogait-simulator --threads 1 --id " + std::string(256, 'w'));
+  // Bounded and on the test's own domain, in case the check regresses and the worker runs.
+  const RunResult r = RunCommand(
+      "timeout 20 env FASTRTPS_DEFAULT_PROFILES_FILE=" + std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) +
+      "/config/dds/loopback.xml EVOGAIT_DDS_DOMAIN=" + std::to_string(TestDomain()) + " " +
+      BinDir() + "/evogait-simulator --threads 1 --id " + std::string(201, 'w'));
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("at most 255 bytes, not 256"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("at most 200 bytes, not 201"), std::string::npos) << r.err;
 }
 
+// SIGTERM stops every service cleanly (exit 0) while they exchange heartbeats; no listener
+// runs after its reader is gone.
 TEST_F(Distributed, ServicesStopCleanlyOnSigterm) {
   for (int round = 0; round < 3; ++round) {
     ServiceProcess evolution("evogait-evolution", {"--db", db_, "--poll", "0.2"}, Log("evolution"));

@@ -17,16 +17,8 @@
 #include <thread>
 #include <vector>
 
+#include "../test_domain.h"
 #include "process_util.h"
-
-// A DDS domain for this test process only, so tests running in parallel never talk to each other.
-// (Computed once, in the test process, before any fork.)
-inline int TestDomain() {
-  // 1-100: above 101, DDS's ports fall into Linux's ephemeral range (32768-60999), where any
-  // process's outgoing socket can take one first.
-  static const int domain = 1 + static_cast<int>(getpid() % 100);
-  return domain;
-}
 
 class ServiceProcess {
  public:

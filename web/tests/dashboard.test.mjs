@@ -80,8 +80,10 @@ await check('a bad field gets the API\'s own error next to it', async () => {
 await check('submitting through the form opens the experiment', async () => {
   await page.fill('[name="name"]', 'browser-test');
   await page.fill('[name="population_size"]', '6');
-  await page.fill('[name="generations"]', '15');
-  await page.fill('[name="trial.duration_s"]', '3');
+  // Long enough (about 10 s on two cores) for the page, which refreshes every second, to show
+  // the run in progress on a fast machine too.
+  await page.fill('[name="generations"]', '40');
+  await page.fill('[name="trial.duration_s"]', '10');
   await page.click('#submit-form button[type=submit]');
   await page.waitForURL(/#\/experiments\/\d+$/);
   experimentId = Number(/experiments\/(\d+)/.exec(page.url())[1]);
@@ -114,7 +116,7 @@ await check('the CSV downloads with every evaluation', async () => {
   const path = await download.path();
   const lines = readFileSync(path, 'utf8').trim().split('\n');
   assert(lines[0].startsWith('id,experiment_id,generation,individual,frequency_hz'), `header ${lines[0].slice(0, 60)}`);
-  assert(lines.length === 1 + 6 * 15, `${lines.length - 1} rows, expected 90`);
+  assert(lines.length === 1 + 6 * 40, `${lines.length - 1} rows, expected 240`);
 });
 
 await check('the best evaluation\'s replay draws the robot and moves', async () => {

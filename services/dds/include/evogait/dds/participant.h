@@ -77,13 +77,15 @@ class Participant {
                                                            const std::string& worker_id) {
     eprosima::fastdds::dds::Topic* related = TopicFor<P>(name);
     std::lock_guard<std::mutex> lock(mutex_);
-    const std::string filtered = name + "|worker=" + worker_id;
-    auto it = filtered_.find(filtered);
+    const std::string key = name + '\0' + worker_id;
+    auto it = filtered_.find(key);
     if (it != filtered_.end()) return it->second;
+    // Named by a counter, not by the worker id: discovery carries the name in 255 bytes too.
+    const std::string filtered = name + "|worker-" + std::to_string(filtered_.size());
     auto* t = participant_->create_contentfilteredtopic(filtered, related, "worker_id = %0",
                                                         {worker_id}, kWorkerFilterClass);
     if (!t) throw Error(ErrorCode::kInternal, "dds: cannot create the filtered topic " + filtered);
-    filtered_[filtered] = t;
+    filtered_[key] = t;
     return t;
   }
   // Every writer filters for any number of readers on the writer side (worker_filter.h).

@@ -21,9 +21,11 @@
 namespace evogait::dds {
 
 inline constexpr const char* kWorkerFilterClass = "EVOGAIT_WORKER_ID";
-// Discovery carries a filter's parameters in at most 255 bytes each (Fast DDS's string_255);
-// a worker id must fit, or the writer would filter with a cut id and pass nothing.
-inline constexpr std::size_t kMaxWorkerIdBytes = 255;
+// The longest worker id: discovery carries a filter's parameters in at most 255 bytes (Fast
+// DDS's string_255), and longer parameters break the match before that (with Fast DDS 2.9.1 on
+// loopback, ids of 229 bytes reach their worker and ids of 233 do not). 200 keeps a margin;
+// tests/dds/worker_filter_test.cpp sends a request to an id of this length.
+inline constexpr std::size_t kMaxWorkerIdBytes = 200;
 
 // How many times this process evaluated the worker filter, on either side (for tests: a
 // writer that filters evaluates it for every matched worker and request).
