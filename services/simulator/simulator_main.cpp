@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   std::string model_path = evogait::sim::SimModel::DefaultUrdfPath();
   std::string log_level = "info";
   cli.add_option("--threads", config.threads, "trials run at once (default: the cores)")->check(CLI::Range(1, 256));
-  cli.add_option("--id", config.worker_id, "worker id (default: <host>-<pid>)");
+  cli.add_option("--id", config.worker_id, "worker id, at most 200 bytes (default: <host>-<pid>)");
   cli.add_option("--model", model_path, "robot URDF")->capture_default_str();
   evogait::service::AddLogLevelOption(cli, log_level);
   if (auto code = evogait::service::ParseCommandLine(cli, argc, argv)) return *code;

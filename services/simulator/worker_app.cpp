@@ -43,12 +43,6 @@ struct WorkerApp::Dds {
 WorkerApp::WorkerApp(WorkerConfig config, std::shared_ptr<const sim::SimModel> model)
     : config_(std::move(config)), model_(std::move(model)) {
   if (config_.worker_id.empty()) config_.worker_id = HostName() + "-" + std::to_string(getpid());
-  // The id is the worker filter's parameter, which DDS discovery carries: a longer one than
-  // kMaxWorkerIdBytes would never be matched, and no request would reach the worker.
-  if (config_.worker_id.size() > dds::kMaxWorkerIdBytes)
-    throw Error(ErrorCode::kInvalidArgument,
-                "--id: a worker id has at most " + std::to_string(dds::kMaxWorkerIdBytes) +
-                    " bytes, not " + std::to_string(config_.worker_id.size()));
   if (config_.threads < 1) config_.threads = 1;
   started_s_ = NowS();
   pool_ = std::make_unique<ThreadPool>(config_.threads);
@@ -60,8 +54,8 @@ WorkerApp::WorkerApp(WorkerConfig config, std::shared_ptr<const sim::SimModel> m
               dds::topics::kEvaluationRequest, config_.worker_id),
           dds::QosClass::kReliable,
           [this](const msg::EvaluationRequest& r, const eprosima::fastdds::dds::SampleInfo&) {
-            // The filtered topic passes only this worker's requests (dds/worker_filter.h); checked
-            // again in case a writer of another implementation sends everything unfiltered.
+            // The filtered topic passes only this worker's requests (dds/worker_filter.h); a
+            // second, cheap check.
             if (r.worker_id() != config_.worker_id) return;
             pool_->Submit([this, request = r] { RunRequest(&request); });
           });

@@ -71,10 +71,17 @@ class Participant {
     return t;
   }
   // The topic `name` seen through the worker filter (worker_filter.h): only the samples
-  // addressed to `worker_id` reach a reader on it. Created once per topic and worker.
+  // addressed to `worker_id` reach a reader on it. Created once per topic and worker. An id
+  // longer than kMaxWorkerIdBytes is refused (kInvalidArgument).
   template <typename P>
   eprosima::fastdds::dds::TopicDescription* WorkerTopicFor(const std::string& name,
                                                            const std::string& worker_id) {
+    // The id is the filter's parameter, which discovery carries: a longer one would never be
+    // matched, and nothing would reach the reader.
+    if (worker_id.size() > kMaxWorkerIdBytes)
+      throw Error(ErrorCode::kInvalidArgument,
+                  "worker id: at most " + std::to_string(kMaxWorkerIdBytes) + " bytes, not " +
+                      std::to_string(worker_id.size()));
     eprosima::fastdds::dds::Topic* related = TopicFor<P>(name);
     std::lock_guard<std::mutex> lock(mutex_);
     const std::string key = name + '\0' + worker_id;
