@@ -5,7 +5,9 @@
 //  2. dispatch overhead per evaluation: the same comparison with 10 ms trials;
 //  3. gateway latency (p50/p99) of GET endpoints on a database of 100k evaluations;
 //  4. (--ga-generations G) the scaling from one core to two of a full GA experiment (the demo's
-//     population of 20 from the standing stance, 10 s trials), in-process and through DDS.
+//     population of 20 from the standing stance, 10 s trials), in-process and through DDS, and
+//     its two factors: the share of the workers' time the schedule fills with trials, and a
+//     trial's wall time on two busy cores against one.
 //   system_bench [--evaluations 200] [--gateway-rows 100000] [--requests 500] [--ga-generations 0]
 #include <sqlite3.h>
 #include <CLI/CLI.hpp>
@@ -47,9 +49,15 @@ std::int64_t Submit(const std::string& db, const experiment::ExperimentConfig& c
                              experiment::PlannedEvaluations(c));
 }
 
-// Evaluations per second from the first to the last stored evaluation, the same measure for
-// the in-process runner and the distributed system (start-up excluded on both sides).
-double StoredRate(const std::string& db, std::int64_t id) {
+// What one run measured, from the first to the last stored evaluation (start-up excluded on both
+// sides): the same measure for the in-process runner and the distributed system.
+struct Run {
+  double rate = 0;          // evaluations per second
+  double busy_share = 0;    // the share of the workers' time spent in trials
+  double mean_trial_s = 0;  // mean wall time of a simulated (not cached) trial
+};
+
+Run StoredRun(const std::string& db, std::int64_t id, int workers) {
   auto s = store::Store::Open(db);
   store::EvaluationQuery q;
   q.limit = 1000000;
@@ -61,11 +69,29 @@ double StoredRate(const std::string& db, std::int64_t id) {
            &tm.tm_min, &sec);
     return tm.tm_mday * 86400.0 + tm.tm_hour * 3600.0 + tm.tm_min * 60.0 + sec;
   };
-  const double span = ts(rows.back().created_at) - ts(rows.front().created_at);
-  return span > 0 ? static_cast<double>(rows.size() - 1) / span : 0.0;
+  Run r;
+  if (rows.size() < 2) return r;
+  // The rate counts the evaluations after the first stored one, over the time from it to the
+  // last. The share counts every trial, over the time from the start of the first (its stored
+  // time less its wall time) to the last result, so that it cannot exceed 100 %.
+  double first = ts(rows.front().created_at), last = first, start = first, busy = 0;
+  int simulated = 0;
+  for (const auto& row : rows) {
+    first = std::min(first, ts(row.created_at));
+    last = std::max(last, ts(row.created_at));
+    if (row.worker == "cache") continue;
+    start = std::min(start, ts(row.created_at) - row.wall_time_s);
+    busy += row.wall_time_s;
+    ++simulated;
+  }
+  if (last <= first || simulated == 0) return r;
+  r.rate = static_cast<double>(rows.size() - 1) / (last - first);
+  r.busy_share = busy / (workers * (last - start));
+  r.mean_trial_s = busy / simulated;
+  return r;
 }
 
-double LocalRate(const fs::path& dir, const experiment::ExperimentConfig& c, int threads) {
+Run LocalRun(const fs::path& dir, const experiment::ExperimentConfig& c, int threads) {
   const std::string db = (dir / ("local-" + std::to_string(threads) + "-" +
                                  std::to_string(c.trial.duration_s) + ".sqlite"))
                              .string();
@@ -74,10 +100,10 @@ double LocalRate(const fs::path& dir, const experiment::ExperimentConfig& c, int
   experiment::LocalEvaluator ev(sim::SimModel::LoadFile(sim::SimModel::DefaultUrdfPath()), threads,
                                 "local");
   experiment::RunExperiment(*s, id, ev);
-  return StoredRate(db, id);
+  return StoredRun(db, id, threads);
 }
 
-double DistributedRate(const fs::path& dir, const experiment::ExperimentConfig& c, int workers) {
+Run DistributedRun(const fs::path& dir, const experiment::ExperimentConfig& c, int workers) {
   const std::string db = (dir / ("dist-" + std::to_string(workers) + "-" +
                                  std::to_string(c.trial.duration_s) + ".sqlite"))
                              .string();
@@ -102,7 +128,7 @@ double DistributedRate(const fs::path& dir, const experiment::ExperimentConfig& 
       },
       3600);
   (void)t0;
-  return StoredRate(db, id);
+  return StoredRun(db, id, workers);
 }
 
 experiment::ExperimentConfig GaConfig(int generations) {
@@ -168,10 +194,10 @@ int main(int argc, char** argv) {
         "|\n|---|---|---|---|\n");
   for (int n : {1, 2}) {
     if (skip_throughput) break;
-    const double local = LocalRate(dir, Config(evaluations, 10.0), n);
-    const double dist = DistributedRate(dir, Config(evaluations, 10.0), n);
-    const double local_short = LocalRate(dir, Config(evaluations * 5, 0.01), n);
-    const double dist_short = DistributedRate(dir, Config(evaluations * 5, 0.01), n);
+    const double local = LocalRun(dir, Config(evaluations, 10.0), n).rate;
+    const double dist = DistributedRun(dir, Config(evaluations, 10.0), n).rate;
+    const double local_short = LocalRun(dir, Config(evaluations * 5, 0.01), n).rate;
+    const double dist_short = DistributedRun(dir, Config(evaluations * 5, 0.01), n).rate;
     std::printf("| in-process, %d thread(s) | %.2f | 100 %% | %.1f |\n", n, local, local_short);
     std::printf("| evolution service + %d simulator process(es) | %.2f | %.1f %% | %.1f |\n", n,
                 dist, 100.0 * dist / local, dist_short);
@@ -183,36 +209,69 @@ int main(int argc, char** argv) {
   if (ga_generations > 0) {
     // Interleaved repetitions and medians: one machine drifts by 15 % within minutes.
     const auto c = GaConfig(ga_generations);
-    std::vector<double> l1, l2, d1, d2;
+    struct Side {
+      std::vector<Run> one, two;
+    } local, dist;
     for (int r = 0; r < ga_repetitions; ++r) {
-      l1.push_back(LocalRate(dir, c, 1));
-      l2.push_back(LocalRate(dir, c, 2));
-      d1.push_back(DistributedRate(dir, c, 1));
-      d2.push_back(DistributedRate(dir, c, 2));
+      local.one.push_back(LocalRun(dir, c, 1));
+      local.two.push_back(LocalRun(dir, c, 2));
+      dist.one.push_back(DistributedRun(dir, c, 1));
+      dist.two.push_back(DistributedRun(dir, c, 2));
     }
     // Each repetition's own ratio (its 1- and 2-core runs are minutes apart, not tens of
-    // minutes), and their median.
-    std::vector<double> rl, rd;
-    std::string runs_l, runs_d;
-    for (int r = 0; r < ga_repetitions; ++r) {
-      rl.push_back(l2[static_cast<std::size_t>(r)] / l1[static_cast<std::size_t>(r)]);
-      rd.push_back(d2[static_cast<std::size_t>(r)] / d1[static_cast<std::size_t>(r)]);
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%s%.2f", r ? ", " : "", rl.back());
-      runs_l += buf;
-      std::snprintf(buf, sizeof buf, "%s%.2f", r ? ", " : "", rd.back());
-      runs_d += buf;
-    }
+    // minutes), and their median. The ratio is the product of two factors, given apart in the
+    // second table: how much of the workers' time the schedule fills with trials (2 x the
+    // 2-core share over the 1-core share), and how a trial's wall time changes when both cores
+    // are busy (the machine's state between the two runs, and the cores' contention).
+    struct Figures {
+      std::string runs;
+      double median_one = 0, median_two = 0, ratio = 0;
+      double share_one = 0, share_two = 0, schedule = 0, trial_time = 0;
+    };
+    auto figures = [&](const Side& side) {
+      Figures f;
+      std::vector<double> one, two, ratio, share_one, share_two, schedule, trial_time;
+      for (std::size_t r = 0; r < side.one.size(); ++r) {
+        const Run &a = side.one[r], &b = side.two[r];
+        one.push_back(a.rate);
+        two.push_back(b.rate);
+        ratio.push_back(a.rate > 0 ? b.rate / a.rate : 0);
+        share_one.push_back(a.busy_share);
+        share_two.push_back(b.busy_share);
+        schedule.push_back(a.busy_share > 0 ? 2.0 * b.busy_share / a.busy_share : 0);
+        trial_time.push_back(a.mean_trial_s > 0 ? b.mean_trial_s / a.mean_trial_s : 0);
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%s%.2f", r ? ", " : "", ratio.back());
+        f.runs += buf;
+      }
+      f.median_one = Quantile(one, 0.5);
+      f.median_two = Quantile(two, 0.5);
+      f.ratio = Quantile(ratio, 0.5);
+      f.share_one = Quantile(share_one, 0.5);
+      f.share_two = Quantile(share_two, 0.5);
+      f.schedule = Quantile(schedule, 0.5);
+      f.trial_time = Quantile(trial_time, 0.5);
+      return f;
+    };
+    const Figures fl = figures(local), fd = figures(dist);
     std::printf(
         "\n| GA, population 20, %d generations, 10 s trials (%d interleaved runs) | 1 core: eval/s "
         "(median) | "
         "2 cores: eval/s (median) | 2 / 1 in each run | **median of 2 / 1** "
         "|\n|---|---|---|---|---|\n",
         ga_generations, ga_repetitions);
-    std::printf("| in-process (threads) | %.2f | %.2f | %s | **%.2f** |\n", Quantile(l1, 0.5),
-                Quantile(l2, 0.5), runs_l.c_str(), Quantile(rl, 0.5));
+    std::printf("| in-process (threads) | %.2f | %.2f | %s | **%.2f** |\n", fl.median_one,
+                fl.median_two, fl.runs.c_str(), fl.ratio);
     std::printf("| evolution service + simulator processes | %.2f | %.2f | %s | **%.2f** |\n",
-                Quantile(d1, 0.5), Quantile(d2, 0.5), runs_d.c_str(), Quantile(rd, 0.5));
+                fd.median_one, fd.median_two, fd.runs.c_str(), fd.ratio);
+    std::printf(
+        "\n| the same runs (medians) | workers' time in trials: 1 core | 2 cores | schedule's "
+        "scaling: 2 x share on 2 / share on 1 | a trial's wall time: 2 cores / 1 core |\n"
+        "|---|---|---|---|---|\n");
+    std::printf("| in-process (threads) | %.1f %% | %.1f %% | %.3f | %.3f |\n",
+                100.0 * fl.share_one, 100.0 * fl.share_two, fl.schedule, fl.trial_time);
+    std::printf("| evolution service + simulator processes | %.1f %% | %.1f %% | %.3f | %.3f |\n",
+                100.0 * fd.share_one, 100.0 * fd.share_two, fd.schedule, fd.trial_time);
     std::fflush(stdout);
   }
 

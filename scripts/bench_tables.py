@@ -79,10 +79,11 @@ def system_tables(path, machine):
     tables = [t.strip() for t in re.split(r"\n\s*\n", text) if t.strip().startswith("|")]
     throughput = [t for t in tables if "efficiency" in t]
     latency = [t for t in tables if "p99" in t]
-    scaling = [t for t in tables if "2 / 1" in t]
+    scaling = [t for t in tables if "2 / 1" in t or "time in trials" in t]
     out = {}
     if scaling:
-        out["scaling"] = header(machine, "build/bin/system_bench --ga-generations 10 --ga-repetitions 5") + scaling[0] + "\n"
+        out["scaling"] = (header(machine, "build/bin/system_bench --ga-generations 10 --ga-repetitions 5")
+                          + "\n\n".join(scaling) + "\n")
     if throughput:
         out["system"] = header(machine, "build/bin/system_bench --evaluations 200") + throughput[0] + "\n"
     if latency:

@@ -1,6 +1,7 @@
 # Experiments: configuration, the runner (replay/resume) and the Evaluator interface. Runs no
 # physics (libs/local_evaluator does).
 add_library(evogait_experiment
+  src/dispatch_order.cpp
   src/experiment_config.cpp
   src/runner.cpp
 )

@@ -133,6 +133,78 @@ TEST(Runner, StopAndResumeEqualsUninterrupted) {
   EXPECT_EQ(s->Generations(resumed).size(), 3u);
 }
 
+// A generation's trials are dispatched longest predicted first: generation 0 (nothing to
+// predict from) in index order; later ones by the mean physics steps of the three nearest
+// genomes already simulated, worked out here from the stored rows. Every trial is dispatched once.
+TEST(Runner, DispatchesLongestPredictedTrialsFirst) {
+  class Recording : public Evaluator {
+   public:
+    explicit Recording(Evaluator& inner) : inner_(inner) {}
+    void Evaluate(
+        const std::vector<EvaluationJob>& jobs,
+        const std::function<void(std::size_t, const EvaluationOutcome&)>& on_done) override {
+      std::vector<int> order;
+      for (const auto& j : jobs) order.push_back(j.individual);
+      if (!jobs.empty()) dispatched[jobs.front().generation] = order;
+      inner_.Evaluate(jobs, on_done);
+    }
+    std::map<int, std::vector<int>> dispatched;
+
+   private:
+    Evaluator& inner_;
+  };
+  TempDir dir;
+  auto s = store::Store::Open(dir.File("e.sqlite"));
+  auto c = Small("ga");
+  c.population_size = 10;
+  c.generations = 4;
+  const auto id = Submit(*s, c);
+  LocalEvaluator local(Nao(), 1, "test");
+  Recording ev(local);
+  RunExperiment(*s, id, ev);
+  const auto rows = All(*s, id);
+  const auto& specs = gait::GeneSpecs();
+  auto distance = [&](const store::EvaluationRow& a, const store::EvaluationRow& b) {
+    double sum = 0;
+    for (std::size_t d = 0; d < specs.size(); ++d) {
+      double u = std::abs(a.genes[d] - b.genes[d]) / (specs[d].max - specs[d].min);
+      if (specs[d].periodic) u = std::min(u, 1.0 - u);
+      sum += u * u;
+    }
+    return sum;
+  };
+  bool reordered = false;
+  for (const auto& [g, order] : ev.dispatched) {
+    std::vector<int> simulated;
+    for (const auto& r : rows)
+      if (r.generation == g && r.worker != "cache") simulated.push_back(r.individual);
+    std::vector<int> sorted_order = order;
+    std::sort(sorted_order.begin(), sorted_order.end());
+    EXPECT_EQ(sorted_order, simulated) << "generation " << g;
+    if (g == 0) {
+      EXPECT_EQ(order, sorted_order);
+      continue;
+    }
+    auto predicted = [&](int individual) {
+      const store::EvaluationRow* me = nullptr;
+      std::vector<std::pair<double, double>> near;  // distance, physics steps
+      for (const auto& r : rows)
+        if (r.generation == g && r.individual == individual) me = &r;
+      for (const auto& r : rows)
+        if (r.generation < g && r.worker != "cache")
+          near.emplace_back(distance(*me, r), static_cast<double>(r.result.physics_steps));
+      std::sort(near.begin(), near.end());
+      return (near[0].second + near[1].second + near[2].second) / 3.0;
+    };
+    for (std::size_t i = 1; i < order.size(); ++i)
+      EXPECT_GE(predicted(order[i - 1]), predicted(order[i]))
+          << "generation " << g << ", position " << i;
+    reordered = reordered || order != sorted_order;
+  }
+  EXPECT_EQ(ev.dispatched.size(), 4u);
+  EXPECT_TRUE(reordered);  // falls make the costs differ, so some generation leaves index order
+}
+
 // NSGA-II: every generation stores its Pareto front, whose members are stored evaluations none
 // of which dominates another, with its hypervolume; stopped and resumed, the run and its fronts
 // equal one never interrupted.

@@ -8,6 +8,7 @@
 
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
+#include "evogait/experiment/dispatch_order.h"
 #include "evogait/sim/crosscheck.h"
 #include "evogait/sim/trial_json.h"
 
@@ -160,6 +161,7 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
   auto optimizer = MakeOptimizer(config);
   const evolve::SearchSpace space = MakeSearchSpace(config);
   std::map<GeneKey, store::EvaluationRow> known;  // every genome evaluated so far
+  CostHistory costs;                              // what their trials cost (dispatch order)
   Progress progress;
   progress.generations = config.generations;
   progress.total = row->evaluations_total;
@@ -220,6 +222,16 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
       }
       jobs.push_back(job);
     }
+    {
+      // Longest predicted trial first: the generation's tail is then short trials.
+      std::vector<std::vector<double>> pending;
+      for (const auto& job : jobs)
+        pending.push_back(space.ToUnit(points[static_cast<std::size_t>(job.individual)]));
+      std::vector<EvaluationJob> ordered;
+      for (std::size_t j : LongestPredictedFirst(space, pending, costs))
+        ordered.push_back(std::move(jobs[j]));
+      jobs = std::move(ordered);
+    }
     try {
       evaluator.Evaluate(jobs, [&](std::size_t j, const EvaluationOutcome& out) {
         store::EvaluationRow r = MakeRow(id, jobs[j], out);
@@ -242,6 +254,8 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
     for (std::size_t k = 0; k < points.size(); ++k) {
       fitness.push_back(rows[k]->result.fitness);
       known.emplace(KeyOf(points[k]), *rows[k]);
+      if (rows[k]->worker != "cache")
+        costs.Add({space.ToUnit(points[k]), static_cast<double>(rows[k]->result.physics_steps)});
       progress.best_fitness = std::max(progress.best_fitness, rows[k]->result.fitness);
     }
     if (optimizer->objective_count() > 0) {
