@@ -1,4 +1,4 @@
-# Shared by scripts/test.sh and scripts/demo.sh: install what is missing, configure, build.
+# Shared by the scripts: install what is missing, configure, build; pick a DDS domain.
 # shellcheck shell=bash
 
 EVOGAIT_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -13,6 +13,11 @@ EVOGAIT_PACKAGES=(
 )
 
 log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
+
+# A DDS domain for a run of our own: 1-100. A domain's UDP ports are 7400 + 250 * domain + a few;
+# above 101 they fall into Linux's ephemeral range (32768-60999), where any outgoing connection
+# may hold them.
+random_dds_domain() { echo $((RANDOM % 100 + 1)); }
 
 ensure_packages() {
   local missing=()

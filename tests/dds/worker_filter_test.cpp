@@ -61,8 +61,8 @@ IContentFilter* MakeFilter(const std::vector<const char*>& params, ReturnCode_t*
   seq.length(static_cast<Params::size_type>(params.size()));
   for (std::size_t i = 0; i < params.size(); ++i) seq[static_cast<Params::size_type>(i)] = params[i];
   IContentFilter* f = nullptr;
-  *rc = ed::WorkerFilterFactory::Instance().create_content_filter(ed::kWorkerFilterClass, "t", nullptr,
-                                                                   "worker_id = %0", seq, f);
+  *rc = ed::WorkerFilterFactory::Instance().create_content_filter(
+      ed::kWorkerFilterClass, "t", nullptr, ed::kWorkerFilterExpression, seq, f);
   return f;
 }
 
@@ -79,6 +79,13 @@ TEST(WorkerFilter, ReadsTheWorkerIdThatTheGeneratedSerializerWrote) {
     const auto got = ed::RequestWorkerId(p.data, p.length);
     ASSERT_TRUE(got.has_value()) << id;
     EXPECT_EQ(*got, id);
+  }
+  // Every request id length modulo 4: the worker id's length is aligned after it.
+  for (std::size_t n = 0; n <= 8; ++n) {
+    const SerializedPayload_t p = Serialize(Request(std::string(n, 'r'), "farm-3"));
+    const auto got = ed::RequestWorkerId(p.data, p.length);
+    ASSERT_TRUE(got.has_value()) << n;
+    EXPECT_EQ(*got, "farm-3") << n;
   }
 }
 

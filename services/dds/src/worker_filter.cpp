@@ -21,7 +21,7 @@ class WorkerFilter final : public IContentFilter {
   explicit WorkerFilter(std::string worker_id) : worker_id_(std::move(worker_id)) {}
   bool evaluate(const SerializedPayload& payload, const FilterSampleInfo&, const GUID_t&) const override {
     evaluations.fetch_add(1, std::memory_order_relaxed);
-    const auto id = RequestWorkerId(payload.data, payload.length);
+    const auto id = RequestWorkerId(payload.data, payload.length);  // a view: no allocation
     return id && *id == worker_id_;
   }
   void set_worker_id(std::string id) { worker_id_ = std::move(id); }
@@ -37,17 +37,30 @@ std::uint64_t WorkerFilterEvaluations() {
   return evaluations.load(std::memory_order_relaxed);
 }
 
-std::optional<std::string> RequestWorkerId(const unsigned char* data, std::size_t length) {
+std::optional<std::string_view> RequestWorkerId(const unsigned char* data, std::size_t length) {
   if (!data || length < 4) return std::nullopt;
   try {
     // FastBuffer does not write through a buffer it is only read from.
-    eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(const_cast<unsigned char*>(data)), length);
+    char* begin = reinterpret_cast<char*>(const_cast<unsigned char*>(data));
+    eprosima::fastcdr::FastBuffer buffer(begin, length);
     eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
     cdr.read_encapsulation();
-    std::string request_id;
-    std::string worker_id;
-    cdr >> request_id >> worker_id;
-    return worker_id;
+    // A CDR string is its length (the terminating NUL included), aligned to 4, then its bytes.
+    std::uint32_t bytes = 0;
+    cdr >> bytes;  // request_id, skipped
+    if (bytes > 0) {
+      if (!cdr.jump(bytes - 1)) return std::nullopt;
+      // Its last byte is read, not skipped: Fast CDR aligns a number only after data narrower
+      // than it, and a jump does not count as data.
+      char last = 0;
+      cdr >> last;
+    }
+    cdr >> bytes;  // worker_id, read where it lies
+    const char* first = cdr.getCurrentPosition();
+    if (bytes > static_cast<std::size_t>(begin + length - first)) return std::nullopt;
+    std::size_t chars = bytes;
+    if (chars > 0 && first[chars - 1] == '\0') --chars;  // as the generated code reads it
+    return std::string_view(first, chars);
   } catch (const eprosima::fastcdr::exception::Exception&) {
     return std::nullopt;
   }

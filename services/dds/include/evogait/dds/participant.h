@@ -89,7 +89,7 @@ class Participant {
     if (it != filtered_.end()) return it->second;
     // Named by a counter, not by the worker id: discovery carries the name in 255 bytes too.
     const std::string filtered = name + "|worker-" + std::to_string(filtered_.size());
-    auto* t = participant_->create_contentfilteredtopic(filtered, related, "worker_id = %0",
+    auto* t = participant_->create_contentfilteredtopic(filtered, related, kWorkerFilterExpression,
                                                         {worker_id}, kWorkerFilterClass);
     if (!t) throw Error(ErrorCode::kInternal, "dds: cannot create the filtered topic " + filtered);
     filtered_[key] = t;

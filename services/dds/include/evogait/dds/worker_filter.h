@@ -17,10 +17,14 @@
 #include <fastdds/dds/topic/IContentFilterFactory.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace evogait::dds {
 
 inline constexpr const char* kWorkerFilterClass = "EVOGAIT_WORKER_ID";
+// The filter's expression. The filter ignores it (it has one job, and reads its one parameter),
+// but a ContentFilteredTopic must have one.
+inline constexpr const char* kWorkerFilterExpression = "worker_id = %0";
 // The longest worker id: discovery carries a filter's parameters in at most 255 bytes (Fast
 // DDS's string_255), and longer parameters break the match before that (with Fast DDS 2.9.1 on
 // loopback, ids of 229 bytes reach their worker and ids of 233 do not). 200 keeps a margin;
@@ -32,8 +36,9 @@ inline constexpr std::size_t kMaxWorkerIdBytes = 200;
 std::uint64_t WorkerFilterEvaluations();
 
 // The worker_id of a serialized EvaluationRequest (its CDR payload with the encapsulation
-// header), or nothing when the payload is too short or malformed.
-std::optional<std::string> RequestWorkerId(const unsigned char* data, std::size_t length);
+// header), or nothing when the payload is too short or malformed. A view into `data`: a writer
+// evaluates the filter once per matched worker and request, so it allocates nothing.
+std::optional<std::string_view> RequestWorkerId(const unsigned char* data, std::size_t length);
 
 // Fast DDS's filter interfaces have no virtual destructor; no object is ever deleted through
 // them (Fast DDS hands filters back to delete_content_filter), and the classes are final.
