@@ -47,6 +47,24 @@ TEST(DispatchOrder, NearLongTrialsFirst) {
   EXPECT_DOUBLE_EQ(PredictedCost(space, {0.8, 0.95}, h, 2), (5500.0 + 2000.0) / 2.0);
 }
 
+// Distances are measured in the spread of what was explored. The history varies the second gene
+// 40 times less than the first, so a genome 0.01 away in it is farther than one 0.25 away in the
+// first (against 0.15 away from the other sample in the first).
+TEST(DispatchOrder, DistancesAreInTheHistorysSpread) {
+  const auto space = Space(false);
+  CostHistory h;
+  h.Add({{0.2, 0.50}, 100});
+  h.Add({{0.6, 0.51}, 5000});
+  EXPECT_EQ(PredictedCost(space, {0.45, 0.50}, h, 1), 100);
+  EXPECT_EQ(PredictedCost(space, {0.45, 0.51}, h, 1), 5000);
+  // A gene the history never varied is left out: only the first gene decides.
+  CostHistory flat;
+  flat.Add({{0.2, 0.5}, 100});
+  flat.Add({{0.6, 0.5}, 5000});
+  EXPECT_EQ(PredictedCost(space, {0.3, 0.9}, flat, 1), 100);
+  EXPECT_EQ(PredictedCost(space, {0.5, 0.1}, flat, 1), 5000);
+}
+
 // Equal predictions keep index order (a stable order, so a run dispatches the same way twice).
 TEST(DispatchOrder, EqualPredictionsKeepIndexOrder) {
   const auto space = Space(false);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <initializer_list>
 #include <map>
@@ -135,7 +136,8 @@ TEST(Runner, StopAndResumeEqualsUninterrupted) {
 
 // A generation's trials are dispatched longest predicted first: generation 0 (nothing to
 // predict from) in index order; later ones by the mean physics steps of the three nearest
-// genomes already simulated, worked out here from the stored rows. Every trial is dispatched once.
+// genomes already simulated (each gene in their spread), worked out here from the stored rows.
+// Every trial is dispatched once.
 TEST(Runner, DispatchesLongestPredictedTrialsFirst) {
   class Recording : public Evaluator {
    public:
@@ -158,20 +160,15 @@ TEST(Runner, DispatchesLongestPredictedTrialsFirst) {
   auto c = Small("ga");
   c.population_size = 10;
   c.generations = 4;
+  c.initial = "uniform";  // random genomes fall at different times, so costs differ
   const auto id = Submit(*s, c);
   LocalEvaluator local(Nao(), 1, "test");
   Recording ev(local);
   RunExperiment(*s, id, ev);
   const auto rows = All(*s, id);
   const auto& specs = gait::GeneSpecs();
-  auto distance = [&](const store::EvaluationRow& a, const store::EvaluationRow& b) {
-    double sum = 0;
-    for (std::size_t d = 0; d < specs.size(); ++d) {
-      double u = std::abs(a.genes[d] - b.genes[d]) / (specs[d].max - specs[d].min);
-      if (specs[d].periodic) u = std::min(u, 1.0 - u);
-      sum += u * u;
-    }
-    return sum;
+  auto unit = [&](const store::EvaluationRow& r, std::size_t d) {
+    return (r.genes[d] - specs[d].min) / (specs[d].max - specs[d].min);
   };
   bool reordered = false;
   for (const auto& [g, order] : ev.dispatched) {
@@ -185,14 +182,31 @@ TEST(Runner, DispatchesLongestPredictedTrialsFirst) {
       EXPECT_EQ(order, sorted_order);
       continue;
     }
+    std::vector<const store::EvaluationRow*> earlier;
+    for (const auto& r : rows)
+      if (r.generation < g && r.worker != "cache") earlier.push_back(&r);
+    std::vector<double> spread(specs.size());  // standard deviation of each unit gene
+    for (std::size_t d = 0; d < specs.size(); ++d) {
+      double mean = 0, var = 0;
+      for (const auto* r : earlier) mean += unit(*r, d) / static_cast<double>(earlier.size());
+      for (const auto* r : earlier) var += (unit(*r, d) - mean) * (unit(*r, d) - mean);
+      spread[d] = std::sqrt(var / static_cast<double>(earlier.size()));
+    }
     auto predicted = [&](int individual) {
       const store::EvaluationRow* me = nullptr;
-      std::vector<std::pair<double, double>> near;  // distance, physics steps
       for (const auto& r : rows)
         if (r.generation == g && r.individual == individual) me = &r;
-      for (const auto& r : rows)
-        if (r.generation < g && r.worker != "cache")
-          near.emplace_back(distance(*me, r), static_cast<double>(r.result.physics_steps));
+      std::vector<std::pair<double, double>> near;  // distance, physics steps
+      for (const auto* r : earlier) {
+        double sum = 0;
+        for (std::size_t d = 0; d < specs.size(); ++d) {
+          if (spread[d] == 0) continue;
+          double u = std::abs(unit(*me, d) - unit(*r, d));
+          if (specs[d].periodic) u = std::min(u, 1.0 - u);
+          sum += (u / spread[d]) * (u / spread[d]);
+        }
+        near.emplace_back(sum, static_cast<double>(r->result.physics_steps));
+      }
       std::sort(near.begin(), near.end());
       return (near[0].second + near[1].second + near[2].second) / 3.0;
     };

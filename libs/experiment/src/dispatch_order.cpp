@@ -19,31 +19,49 @@ void CostHistory::Add(TrialCost c) {
 
 namespace {
 
-double SquaredDistance(const evolve::SearchSpace& space, const std::vector<double>& a,
-                       const std::vector<double>& b) {
-  double sum = 0.0;
-  const std::size_t n = std::min({a.size(), b.size(), space.size()});
-  for (std::size_t d = 0; d < n; ++d) {
-    double diff = std::abs(a[d] - b[d]);
-    if (space.dims[d].periodic) {
-      diff = std::fmod(diff, 1.0);
-      diff = std::min(diff, 1.0 - diff);
-    }
-    sum += diff * diff;
+// The difference of two unit coordinates of dimension d, periodic ones the short way round.
+double Difference(const evolve::SearchSpace& space, std::size_t d, double a, double b) {
+  double diff = std::abs(a - b);
+  if (d < space.size() && space.dims[d].periodic) {
+    diff = std::fmod(diff, 1.0);
+    diff = std::min(diff, 1.0 - diff);
   }
-  return sum;
+  return diff;
 }
 
-}  // namespace
+// The standard deviation of the history in each dimension (0 where it does not vary).
+std::vector<double> Spread(const CostHistory& history) {
+  const auto& samples = history.samples();
+  std::size_t dims = 0;
+  for (const auto& s : samples) dims = std::max(dims, s.unit.size());
+  std::vector<double> mean(dims, 0.0), spread(dims, 0.0);
+  if (samples.empty()) return spread;
+  for (const auto& s : samples)
+    for (std::size_t d = 0; d < s.unit.size(); ++d) mean[d] += s.unit[d];
+  for (auto& m : mean) m /= static_cast<double>(samples.size());
+  for (const auto& s : samples)
+    for (std::size_t d = 0; d < s.unit.size(); ++d)
+      spread[d] += (s.unit[d] - mean[d]) * (s.unit[d] - mean[d]);
+  for (auto& v : spread) v = std::sqrt(v / static_cast<double>(samples.size()));
+  return spread;
+}
 
-double PredictedCost(const evolve::SearchSpace& space, const std::vector<double>& unit,
-                     const CostHistory& history, int neighbours) {
+double Predict(const evolve::SearchSpace& space, const std::vector<double>& unit,
+               const CostHistory& history, const std::vector<double>& spread, int neighbours) {
   const auto& samples = history.samples();
   if (samples.empty() || neighbours <= 0) return 0.0;
   std::vector<std::pair<double, std::size_t>> by_distance;
   by_distance.reserve(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i)
-    by_distance.emplace_back(SquaredDistance(space, unit, samples[i].unit), i);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    double sum = 0.0;
+    const std::size_t n = std::min({unit.size(), samples[i].unit.size(), spread.size()});
+    for (std::size_t d = 0; d < n; ++d) {
+      if (spread[d] <= 0.0) continue;  // a gene the history never varied tells nothing
+      const double z = Difference(space, d, unit[d], samples[i].unit[d]) / spread[d];
+      sum += z * z;
+    }
+    by_distance.emplace_back(sum, i);
+  }
   const std::size_t k = std::min(samples.size(), static_cast<std::size_t>(neighbours));
   std::partial_sort(by_distance.begin(), by_distance.begin() + static_cast<std::ptrdiff_t>(k),
                     by_distance.end());
@@ -52,15 +70,23 @@ double PredictedCost(const evolve::SearchSpace& space, const std::vector<double>
   return sum / static_cast<double>(k);
 }
 
+}  // namespace
+
+double PredictedCost(const evolve::SearchSpace& space, const std::vector<double>& unit,
+                     const CostHistory& history, int neighbours) {
+  return Predict(space, unit, history, Spread(history), neighbours);
+}
+
 std::vector<std::size_t> LongestPredictedFirst(const evolve::SearchSpace& space,
                                                const std::vector<std::vector<double>>& pending,
                                                const CostHistory& history, int neighbours) {
   std::vector<std::size_t> order(pending.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   if (history.samples().empty()) return order;
+  const std::vector<double> spread = Spread(history);
   std::vector<double> cost(pending.size());
   for (std::size_t i = 0; i < pending.size(); ++i)
-    cost[i] = PredictedCost(space, pending[i], history, neighbours);
+    cost[i] = Predict(space, pending[i], history, spread, neighbours);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
   return order;

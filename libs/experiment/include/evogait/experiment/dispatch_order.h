@@ -2,14 +2,16 @@
 //
 // A generation ends when its last trial does. Handed out in index order, a long trial that starts
 // last keeps one worker busy while the others idle. Longest first (Graham's LPT rule) leaves only
-// short trials for the end: on the demo's GA shape with two workers, it would take the
-// generations' wall time from 1.91-1.95x below one worker's to 1.98-1.99x, if trial costs were
-// known in advance (docs/benchmarks.md, "Scaling of a GA experiment").
+// short trials for the end, if trial costs were known in advance.
 //
 // They are not, so they are predicted. A trial's cost is its physics steps, and they depend mostly
-// on whether and when the robot falls. The prediction is the mean cost of the nearest genomes
-// this experiment has already evaluated, in unit space. Nearby genomes fall alike: children of
-// parents that walk tend to walk.
+// on whether and when the robot falls. The prediction is the mean cost of the three nearest
+// genomes this experiment has already simulated, each gene's difference measured in the spread
+// (standard deviation) of what was explored: a GA from the stance varies some genes far less
+// than their ranges, and those small differences decide between walking and falling. Nearby
+// genomes fall alike. Replayed from stored runs of the demo's shape (scripts/schedule_replay.py,
+// docs/benchmarks.md), it takes two workers from 1.936x one worker's rate to 1.954x (the mean of
+// four seeds; known costs would give 1.986x), and four from 3.59x to 3.62x (3.88x).
 //
 // Only the order changes. The results are stored by (generation, individual), and the optimiser
 // is told them in index order, so the run is the same whatever the order. A generation with no
@@ -42,9 +44,10 @@ class CostHistory {
   std::vector<TrialCost> samples_;
 };
 
-// The predicted cost of the genome at `unit`: the mean over its `neighbours` nearest samples
-// (periodic genes measured the short way round). Ties in distance are broken by sample order.
-// 0 for an empty history.
+// The predicted cost of the genome at `unit`: the mean over its `neighbours` nearest samples,
+// each gene's difference over the samples' standard deviation in it (periodic genes the short
+// way round; genes the samples do not vary in are left out). Ties in distance are broken by
+// sample order. 0 for an empty history.
 double PredictedCost(const evolve::SearchSpace& space, const std::vector<double>& unit,
                      const CostHistory& history, int neighbours = 3);
 
