@@ -132,6 +132,21 @@ if [ "$only_robustness" = 0 ]; then
   log "whole system, GA scaling and gateway latency (system_bench)"
   "$bin/system_bench" --evaluations 200 --ga-generations 10 --ga-repetitions 5 --gateway-rows 100000 --requests 300 > "$out/system.md"
 
+  log "dispatch order replayed on 2 and 4 workers (evogait-evolve --threads 1, seeds 5-8; schedule_replay.py)"
+  dbs=()
+  for seed in 5 6 7 8; do
+    printf '{"name": "schedule-%s", "algorithm": "ga", "population_size": 20, "generations": 10, "seed": %s, "initial": "stance"}\n' \
+      "$seed" "$seed" > "$out/schedule-$seed.json"
+    rm -f "$out/schedule-$seed.sqlite"
+    "$bin/evogait-evolve" --config "$out/schedule-$seed.json" --db "$out/schedule-$seed.sqlite" --threads 1 --quiet > /dev/null
+    dbs+=("$out/schedule-$seed.sqlite")
+  done
+  {
+    python3 "$EVOGAIT_ROOT/scripts/schedule_replay.py" --workers 2 "${dbs[@]}"
+    echo
+    python3 "$EVOGAIT_ROOT/scripts/schedule_replay.py" --workers 4 "${dbs[@]}"
+  } > "$out/schedule.md"
+
   log "a farm of 32 simulator processes (farm_bench.py, loopback and discovery server), one SQLite writer (store_bench)"
   {
     # The services' logs and databases stay in the raw output (a slow run can be read afterwards).

@@ -14,6 +14,7 @@ It prints the schedule's scaling for each: the one-worker time over the W-worker
 """
 import argparse
 import heapq
+import os
 import sqlite3
 
 
@@ -55,11 +56,15 @@ def main():
     a = ap.parse_args()
     if a.workers < 1:
         ap.error("--workers must be at least 1")
-    print("| database | experiment | dispatched | index order | longest first (bound) |")
+    print("| %d workers: database | experiment | dispatched | index order | longest first (bound) |" % a.workers)
     print("|---|---|---|---|---|")
-    for path in a.db:
-        for p, e, r in replay(path, a.workers):
-            print("| %s | %d | %.3f | %.3f | %.3f |" % (p, e, r["dispatched"], r["index"], r["longest first"]))
+    results = [x for path in a.db for x in replay(path, a.workers)]
+    for p, e, r in results:
+        print("| %s | %d | %.3f | %.3f | %.3f |" % (os.path.basename(p), e, r["dispatched"], r["index"],
+                                                  r["longest first"]))
+    if len(results) > 1:
+        mean = {k: sum(r[k] for _, _, r in results) / len(results) for k in ("dispatched", "index", "longest first")}
+        print("| **mean** | | **%.3f** | **%.3f** | **%.3f** |" % (mean["dispatched"], mean["index"], mean["longest first"]))
 
 
 if __name__ == "__main__":
