@@ -4,8 +4,8 @@
 //     of one thread each, N = 1 and 2; the ratio is the distributed system's efficiency;
 //  2. dispatch overhead per evaluation: the same comparison with 10 ms trials;
 //  3. gateway latency (p50/p99) of GET endpoints on a database of 100k evaluations;
-//  4. (--ga-generations G) the scaling from one core to two of a full GA experiment (the demo's
-//     population of 20 from the standing stance, 10 s trials), in-process and through DDS, and
+//  4. (--ga-generations G) the scaling from one core to two of a full GA experiment (population
+//     20 from the standing stance, 10 s trials), in-process and through DDS, and
 //     its two factors: the share of the workers' time the schedule fills with trials, and a
 //     trial's wall time on two busy cores against one.
 //   system_bench [--evaluations 200] [--gateway-rows 100000] [--requests 500] [--ga-generations 0]
@@ -79,7 +79,7 @@ Run StoredRun(const std::string& db, std::int64_t id, int workers) {
   for (const auto& row : rows) {
     first = std::min(first, ts(row.created_at));
     last = std::max(last, ts(row.created_at));
-    if (row.worker == "cache") continue;
+    if (row.worker == experiment::kCachedWorker) continue;
     start = std::min(start, ts(row.created_at) - row.wall_time_s);
     busy += row.wall_time_s;
     ++simulated;
@@ -219,18 +219,19 @@ int main(int argc, char** argv) {
       dist.two.push_back(DistributedRun(dir, c, 2));
     }
     // Each repetition's own ratio (its 1- and 2-core runs are minutes apart, not tens of
-    // minutes), and their median. The ratio is the product of two factors, given apart in the
-    // second table: how much of the workers' time the schedule fills with trials (2 x the
-    // 2-core share over the 1-core share), and how a trial's wall time changes when both cores
-    // are busy (the machine's state between the two runs, and the cores' contention).
+    // minutes), and their median. The ratio is about the product of two factors, given apart in
+    // the second table: how much of the workers' time the schedule fills with trials (2 x the
+    // 2-core share over the 1-core share), and a trial's speed when both cores are busy against
+    // one (its 1-core wall time over its 2-core one: the machine's state between the two runs,
+    // and the cores' contention). Not exactly: the share's time span includes the first trial.
     struct Figures {
       std::string runs;
       double median_one = 0, median_two = 0, ratio = 0;
-      double share_one = 0, share_two = 0, schedule = 0, trial_time = 0;
+      double share_one = 0, share_two = 0, schedule = 0, trial_speed = 0;
     };
     auto figures = [&](const Side& side) {
       Figures f;
-      std::vector<double> one, two, ratio, share_one, share_two, schedule, trial_time;
+      std::vector<double> one, two, ratio, share_one, share_two, schedule, trial_speed;
       for (std::size_t r = 0; r < side.one.size(); ++r) {
         const Run &a = side.one[r], &b = side.two[r];
         one.push_back(a.rate);
@@ -239,7 +240,7 @@ int main(int argc, char** argv) {
         share_one.push_back(a.busy_share);
         share_two.push_back(b.busy_share);
         schedule.push_back(a.busy_share > 0 ? 2.0 * b.busy_share / a.busy_share : 0);
-        trial_time.push_back(a.mean_trial_s > 0 ? b.mean_trial_s / a.mean_trial_s : 0);
+        trial_speed.push_back(b.mean_trial_s > 0 ? a.mean_trial_s / b.mean_trial_s : 0);
         char buf[32];
         std::snprintf(buf, sizeof buf, "%s%.2f", r ? ", " : "", ratio.back());
         f.runs += buf;
@@ -250,7 +251,7 @@ int main(int argc, char** argv) {
       f.share_one = Quantile(share_one, 0.5);
       f.share_two = Quantile(share_two, 0.5);
       f.schedule = Quantile(schedule, 0.5);
-      f.trial_time = Quantile(trial_time, 0.5);
+      f.trial_speed = Quantile(trial_speed, 0.5);
       return f;
     };
     const Figures fl = figures(local), fd = figures(dist);
@@ -266,12 +267,12 @@ int main(int argc, char** argv) {
                 fd.median_one, fd.median_two, fd.runs.c_str(), fd.ratio);
     std::printf(
         "\n| the same runs (medians) | workers' time in trials: 1 core | 2 cores | schedule's "
-        "scaling: 2 x share on 2 / share on 1 | a trial's wall time: 2 cores / 1 core |\n"
+        "scaling: 2 x share on 2 / share on 1 | a trial's speed: 1-core wall time / 2-core |\n"
         "|---|---|---|---|---|\n");
     std::printf("| in-process (threads) | %.1f %% | %.1f %% | %.3f | %.3f |\n",
-                100.0 * fl.share_one, 100.0 * fl.share_two, fl.schedule, fl.trial_time);
+                100.0 * fl.share_one, 100.0 * fl.share_two, fl.schedule, fl.trial_speed);
     std::printf("| evolution service + simulator processes | %.1f %% | %.1f %% | %.3f | %.3f |\n",
-                100.0 * fd.share_one, 100.0 * fd.share_two, fd.schedule, fd.trial_time);
+                100.0 * fd.share_one, 100.0 * fd.share_two, fd.schedule, fd.trial_speed);
     std::fflush(stdout);
   }
 

@@ -175,7 +175,7 @@ def main():
         for name, body in system_tables(os.path.join(out_dir, "system.md"), machine).items():
             doc = section(doc, name, body)
     for name, command in (("speed", "build/bin/speed_bench --rounds 5 --seeds 4"),
-                          ("schedule", "build/bin/evogait-evolve --threads 1 on the demo's GA shape, seeds 5-8; "
+                          ("schedule", "build/bin/evogait-evolve --threads 1 (GA, population 20 from the stance, 10 s trials), seeds 5-8; "
                                        "scripts/schedule_replay.py --workers 2|4"),
                           ("farm", "scripts/farm_bench.py --workers 32 --evaluations 2000 [--profile discovery-server]; "
                                    "build/bin/store_bench --rows 20000")):

@@ -7,7 +7,8 @@ were dispatched), this replays each generation on W workers that each take the n
 they are free, in three orders:
   - dispatched: the order the runner handed them out (longest predicted first, after gen 0);
   - index: the individuals' order;
-  - longest first: by their actual wall time (Graham's LPT rule; the bound no prediction beats).
+  - longest first: by their actual wall time (Graham's LPT rule: what a perfect prediction of
+    the costs would give; not always the shortest schedule, but within 4/3 of it).
 It prints the schedule's scaling for each: the one-worker time over the W-worker makespan.
 
   scripts/schedule_replay.py DB [DB ...] [--workers 2]

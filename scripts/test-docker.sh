@@ -26,7 +26,7 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-source "$root/scripts/common.sh"  # random_dds_domain
+source "$root/scripts/common.sh"  # random_dds_domain; before the log() below, which replaces its own
 cache="${EVOGAIT_DOCKER_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/evogait-docker}"
 network="${EVOGAIT_DOCKER_NETWORK:-auto}"
 network_why="EVOGAIT_DOCKER_NETWORK=$network"

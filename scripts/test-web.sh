@@ -23,7 +23,8 @@ trap cleanup EXIT INT TERM
 port=$((19000 + RANDOM % 2000))
 while (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; do port=$((port + 1)); done
 export FASTRTPS_DEFAULT_PROFILES_FILE="$root/config/dds/loopback.xml"
-export EVOGAIT_DDS_DOMAIN=$(random_dds_domain)
+EVOGAIT_DDS_DOMAIN=$(random_dds_domain)
+export EVOGAIT_DDS_DOMAIN
 "$bin/evogait-evolution" --db "$dir/results.sqlite" --poll 0.3 2>"$dir/evolution.log" & pids+=($!)
 "$bin/evogait-simulator" --threads 2 --id web-test-worker 2>"$dir/simulator.log" & pids+=($!)
 "$bin/evogait-gateway" --db "$dir/results.sqlite" --port "$port" --web "$build/web" 2>"$dir/gateway.log" & pids+=($!)

@@ -19,8 +19,8 @@ void Dispatcher::Requeue(const TaskKey& t) {
 
 std::vector<std::string> Dispatcher::ExpireWorkers(double now_s) {
   std::vector<std::string> dead;
-  // Lost trials go back to the front of their queues in their original order (the earliest
-  // generation and individual first), ahead of the trials that were never sent.
+  // Lost trials go back to the front of their queues in (generation, individual) order, ahead
+  // of the trials that were never sent.
   std::vector<TaskKey> lost;
   for (auto it = workers_.begin(); it != workers_.end();) {
     if (now_s - it->second.last_seen_s <= options_.worker_timeout_s) {

@@ -5,6 +5,8 @@
 
 #include <sys/wait.h>
 
+#include <fastcdr/Cdr.h>
+#include <fastcdr/FastBuffer.h>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -98,6 +100,34 @@ TEST(WorkerFilter, RefusesAPayloadTooShortForItsStrings) {
   // the worker id's length, then only 2 of its 7 bytes.
   EXPECT_FALSE(ed::RequestWorkerId(p.data, 26).has_value());
   EXPECT_TRUE(ed::RequestWorkerId(p.data, 31).has_value());
+  // Cut anywhere before the worker id's last byte (inside the request id, before its last byte,
+  // inside the length): nothing. From there on: the id.
+  for (std::uint32_t cut = 0; cut < p.length; ++cut) {
+    const auto got = ed::RequestWorkerId(p.data, cut);
+    if (cut < 31) {
+      EXPECT_FALSE(got.has_value()) << cut;
+    } else {
+      ASSERT_TRUE(got.has_value()) << cut;
+      EXPECT_EQ(*got, "farm-3") << cut;
+    }
+  }
+}
+
+// A big-endian payload (another vendor's or another machine's writer) is read as such.
+TEST(WorkerFilter, ReadsABigEndianPayload) {
+  const msg::EvaluationRequest r = Request("12-3-4-5", "farm-3");
+  msg::EvaluationRequestPubSubType type;
+  SerializedPayload_t p(type.getSerializedSizeProvider(const_cast<msg::EvaluationRequest*>(&r))());
+  eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(p.data), p.max_size);
+  eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::BIG_ENDIANNESS,
+                             eprosima::fastcdr::Cdr::DDS_CDR);
+  cdr.serialize_encapsulation();
+  r.serialize(cdr);
+  p.length = static_cast<std::uint32_t>(cdr.getSerializedDataLength());
+  ASSERT_EQ(p.data[1], 0x00);  // CDR_BE
+  const auto got = ed::RequestWorkerId(p.data, p.length);
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(*got, "farm-3");
 }
 
 TEST(WorkerFilter, PassesOnlyTheRequestsOfItsWorker) {

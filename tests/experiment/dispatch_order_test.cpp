@@ -66,13 +66,24 @@ TEST(DispatchOrder, DistancesAreInTheHistorysSpread) {
 }
 
 // Equal predictions keep index order (a stable order, so a run dispatches the same way twice).
+// Forty genomes, more than an insertion sort handles, alternately near a short and a long trial:
+// the odd indices in order, then the even ones in order.
 TEST(DispatchOrder, EqualPredictionsKeepIndexOrder) {
   const auto space = Space(false);
   CostHistory h;
   h.Add({{0.1, 0.1}, 100});
   h.Add({{0.9, 0.9}, 5500});
-  EXPECT_EQ(LongestPredictedFirst(space, {{0.1, 0.2}, {0.9, 0.8}, {0.2, 0.1}, {0.8, 0.9}}, h, 1),
-            Order({1, 3, 0, 2}));
+  std::vector<std::vector<double>> pending;
+  std::vector<std::size_t> expected_odd, expected_even;
+  for (std::size_t i = 0; i < 40; ++i) {
+    const double jitter = 0.001 * static_cast<double>(i);
+    pending.push_back(i % 2 ? std::vector<double>{0.9 - jitter, 0.9}
+                            : std::vector<double>{0.1 + jitter, 0.1});
+    (i % 2 ? expected_odd : expected_even).push_back(i);
+  }
+  std::vector<std::size_t> expected = expected_odd;
+  expected.insert(expected.end(), expected_even.begin(), expected_even.end());
+  EXPECT_EQ(LongestPredictedFirst(space, pending, h, 1), expected);
 }
 
 // A phase of 0.98 is next to 0.02, not to 0.5: periodic genes are measured the short way round.
@@ -82,6 +93,31 @@ TEST(DispatchOrder, PeriodicGenesWrapAround) {
   h.Add({{0.5, 0.5}, 300});
   EXPECT_EQ(PredictedCost(Space(true), {0.98, 0.5}, h, 1), 5000);
   EXPECT_EQ(PredictedCost(Space(false), {0.98, 0.5}, h, 1), 300);
+}
+
+// Phases clustered across the wrap (0.01 and 0.99) have a small spread, not half the range: a
+// phase 0.002 from one sample and 0.018 from the other decides, against a 0.13 and 0.07
+// difference in a gene that spreads over 0.1. (Measured about a linear mean, the phases' spread
+// would be 0.49 and the second gene would decide for the other sample.)
+TEST(DispatchOrder, PeriodicSpreadIsAboutTheCircularMean) {
+  CostHistory h;
+  h.Add({{0.01, 0.40}, 100});
+  h.Add({{0.99, 0.60}, 5000});
+  EXPECT_EQ(PredictedCost(Space(true), {0.992, 0.47}, h, 1), 5000);
+  EXPECT_EQ(PredictedCost(Space(false), {0.992, 0.47}, h, 1), 5000);  // plainly nearer, too
+  EXPECT_EQ(PredictedCost(Space(true), {0.012, 0.53}, h, 1), 100);
+}
+
+// A gene held at one value whose mean does not sum back to it exactly (0.45 over three samples:
+// a spread of 6e-17) is left out like an exactly constant one, not made to swamp the others.
+TEST(DispatchOrder, AGeneHeldAtOneValueIsLeftOut) {
+  const auto space = Space(false);
+  CostHistory h;
+  h.Add({{0.2, 0.45}, 100});
+  h.Add({{0.6, 0.45}, 5000});
+  h.Add({{0.4, 0.45}, 2000});
+  EXPECT_EQ(PredictedCost(space, {0.58, 0.1}, h, 1), 5000);
+  EXPECT_EQ(PredictedCost(space, {0.22, 0.9}, h, 1), 100);
 }
 
 // A full history replaces its oldest samples first and keeps its size.

@@ -1,4 +1,5 @@
 #include "evogait/experiment/runner.h"
+#include "evogait/experiment/dispatch_order.h"
 #include "evogait/local_evaluator/local_evaluator.h"
 #include "evogait/sim/trial.h"
 
@@ -135,9 +136,8 @@ TEST(Runner, StopAndResumeEqualsUninterrupted) {
 }
 
 // A generation's trials are dispatched longest predicted first: generation 0 (nothing to
-// predict from) in index order; later ones by the mean physics steps of the three nearest
-// genomes already simulated (each gene in their spread), worked out here from the stored rows.
-// Every trial is dispatched once.
+// predict from) in index order, later ones in the order predicted from the stored rows of the
+// earlier generations. Every trial is dispatched once.
 TEST(Runner, DispatchesLongestPredictedTrialsFirst) {
   class Recording : public Evaluator {
    public:
@@ -166,54 +166,32 @@ TEST(Runner, DispatchesLongestPredictedTrialsFirst) {
   Recording ev(local);
   RunExperiment(*s, id, ev);
   const auto rows = All(*s, id);
-  const auto& specs = gait::GeneSpecs();
-  auto unit = [&](const store::EvaluationRow& r, std::size_t d) {
-    return (r.genes[d] - specs[d].min) / (specs[d].max - specs[d].min);
-  };
+  // The prediction itself is tested in dispatch_order_test.cpp; here, that the runner predicts
+  // from the right history (every genome simulated in earlier generations, no cached copies)
+  // and dispatches in that order.
+  const auto space = MakeSearchSpace(c);
   bool reordered = false;
   for (const auto& [g, order] : ev.dispatched) {
+    CostHistory earlier;
+    for (const auto& r : rows)
+      if (r.generation < g && r.worker != kCachedWorker)
+        earlier.Add({space.ToUnit({r.genes.begin(), r.genes.end()}),
+                     static_cast<double>(r.result.physics_steps)});
     std::vector<int> simulated;
+    std::vector<std::vector<double>> pending;
     for (const auto& r : rows)
-      if (r.generation == g && r.worker != "cache") simulated.push_back(r.individual);
-    std::vector<int> sorted_order = order;
-    std::sort(sorted_order.begin(), sorted_order.end());
-    EXPECT_EQ(sorted_order, simulated) << "generation " << g;
-    if (g == 0) {
-      EXPECT_EQ(order, sorted_order);
-      continue;
-    }
-    std::vector<const store::EvaluationRow*> earlier;
-    for (const auto& r : rows)
-      if (r.generation < g && r.worker != "cache") earlier.push_back(&r);
-    std::vector<double> spread(specs.size());  // standard deviation of each unit gene
-    for (std::size_t d = 0; d < specs.size(); ++d) {
-      double mean = 0, var = 0;
-      for (const auto* r : earlier) mean += unit(*r, d) / static_cast<double>(earlier.size());
-      for (const auto* r : earlier) var += (unit(*r, d) - mean) * (unit(*r, d) - mean);
-      spread[d] = std::sqrt(var / static_cast<double>(earlier.size()));
-    }
-    auto predicted = [&](int individual) {
-      const store::EvaluationRow* me = nullptr;
-      for (const auto& r : rows)
-        if (r.generation == g && r.individual == individual) me = &r;
-      std::vector<std::pair<double, double>> near;  // distance, physics steps
-      for (const auto* r : earlier) {
-        double sum = 0;
-        for (std::size_t d = 0; d < specs.size(); ++d) {
-          if (spread[d] == 0) continue;
-          double u = std::abs(unit(*me, d) - unit(*r, d));
-          if (specs[d].periodic) u = std::min(u, 1.0 - u);
-          sum += (u / spread[d]) * (u / spread[d]);
-        }
-        near.emplace_back(sum, static_cast<double>(r->result.physics_steps));
+      if (r.generation == g && r.worker != kCachedWorker) {
+        simulated.push_back(r.individual);
+        pending.push_back(space.ToUnit({r.genes.begin(), r.genes.end()}));
       }
-      std::sort(near.begin(), near.end());
-      return (near[0].second + near[1].second + near[2].second) / 3.0;
-    };
-    for (std::size_t i = 1; i < order.size(); ++i)
-      EXPECT_GE(predicted(order[i - 1]), predicted(order[i]))
-          << "generation " << g << ", position " << i;
-    reordered = reordered || order != sorted_order;
+    std::vector<int> expected;
+    for (std::size_t k : LongestPredictedFirst(space, pending, earlier))
+      expected.push_back(simulated[k]);
+    EXPECT_EQ(order, expected) << "generation " << g;
+    if (g == 0) {
+      EXPECT_EQ(order, simulated);
+    }
+    reordered = reordered || order != simulated;
   }
   EXPECT_EQ(ev.dispatched.size(), 4u);
   EXPECT_TRUE(reordered);  // falls make the costs differ, so some generation leaves index order
@@ -271,10 +249,11 @@ TEST(Runner, RepeatedGenomesComeFromTheCache) {
   const auto rows = All(*s, id);
   int cached = 0;
   for (const auto& r : rows) {
-    if (r.worker != "cache") continue;
+    if (r.worker != kCachedWorker) continue;
     ++cached;
     const auto original = std::find_if(rows.begin(), rows.end(), [&](const auto& o) {
-      return o.worker != "cache" && std::memcmp(o.genes.data(), r.genes.data(), sizeof(double) * 10) == 0;
+      return o.worker != kCachedWorker &&
+             std::memcmp(o.genes.data(), r.genes.data(), sizeof(double) * 10) == 0;
     });
     ASSERT_NE(original, rows.end());
     EXPECT_EQ(original->result.fitness, r.result.fitness);
@@ -296,7 +275,7 @@ TEST(Runner, RobustScoringRetestsElites) {
   const auto rows = All(*s, id);
   ASSERT_EQ(rows.size(), 8u);
   for (const auto& r : rows) {
-    EXPECT_NE(r.worker, "cache");
+    EXPECT_NE(r.worker, kCachedWorker);
     EXPECT_FALSE(r.conditions_json.empty());
   }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numeric>
 #include <utility>
 
@@ -29,20 +30,37 @@ double Difference(const evolve::SearchSpace& space, std::size_t d, double a, dou
   return diff;
 }
 
-// The standard deviation of the history in each dimension (0 where it does not vary).
-std::vector<double> Spread(const CostHistory& history) {
+// Spreads below this count as none: a gene held at one value can still sum to a spread of 1e-17.
+constexpr double kNoSpread = 1e-9;
+
+// The standard deviation of the history in each dimension, 0 where it does not vary. A periodic
+// gene's is taken about its circular mean, with differences the short way round, so a cluster
+// across the wrap (phases near both ends of the range) has the small spread it really has.
+std::vector<double> Spread(const evolve::SearchSpace& space, const CostHistory& history) {
   const auto& samples = history.samples();
   std::size_t dims = 0;
   for (const auto& s : samples) dims = std::max(dims, s.unit.size());
-  std::vector<double> mean(dims, 0.0), spread(dims, 0.0);
+  std::vector<double> spread(dims, 0.0);
   if (samples.empty()) return spread;
-  for (const auto& s : samples)
-    for (std::size_t d = 0; d < s.unit.size(); ++d) mean[d] += s.unit[d];
-  for (auto& m : mean) m /= static_cast<double>(samples.size());
-  for (const auto& s : samples)
-    for (std::size_t d = 0; d < s.unit.size(); ++d)
-      spread[d] += (s.unit[d] - mean[d]) * (s.unit[d] - mean[d]);
-  for (auto& v : spread) v = std::sqrt(v / static_cast<double>(samples.size()));
+  const double n = static_cast<double>(samples.size());
+  for (std::size_t d = 0; d < dims; ++d) {
+    const bool periodic = d < space.size() && space.dims[d].periodic;
+    double mean = 0.0, sin_sum = 0.0, cos_sum = 0.0;
+    for (const auto& s : samples) {
+      const double u = d < s.unit.size() ? s.unit[d] : 0.0;
+      mean += u / n;
+      sin_sum += std::sin(2.0 * M_PI * u);
+      cos_sum += std::cos(2.0 * M_PI * u);
+    }
+    if (periodic) mean = std::atan2(sin_sum, cos_sum) / (2.0 * M_PI);
+    double sum = 0.0;
+    for (const auto& s : samples) {
+      const double diff = Difference(space, d, d < s.unit.size() ? s.unit[d] : 0.0, mean);
+      sum += diff * diff;
+    }
+    spread[d] = std::sqrt(sum / n);
+    if (spread[d] < kNoSpread) spread[d] = 0.0;
+  }
   return spread;
 }
 
@@ -74,7 +92,7 @@ double Predict(const evolve::SearchSpace& space, const std::vector<double>& unit
 
 double PredictedCost(const evolve::SearchSpace& space, const std::vector<double>& unit,
                      const CostHistory& history, int neighbours) {
-  return Predict(space, unit, history, Spread(history), neighbours);
+  return Predict(space, unit, history, Spread(space, history), neighbours);
 }
 
 std::vector<std::size_t> LongestPredictedFirst(const evolve::SearchSpace& space,
@@ -83,7 +101,7 @@ std::vector<std::size_t> LongestPredictedFirst(const evolve::SearchSpace& space,
   std::vector<std::size_t> order(pending.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   if (history.samples().empty()) return order;
-  const std::vector<double> spread = Spread(history);
+  const std::vector<double> spread = Spread(space, history);
   std::vector<double> cost(pending.size());
   for (std::size_t i = 0; i < pending.size(); ++i)
     cost[i] = Predict(space, pending[i], history, spread, neighbours);

@@ -214,7 +214,7 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
         copy.generation = g;
         copy.individual = job.individual;
         copy.wall_time_s = 0.0;
-        copy.worker = "cache";
+        copy.worker = kCachedWorker;
         store.InsertEvaluation(copy);
         rows[k] = copy;
         ++progress.done;
@@ -254,7 +254,7 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
     for (std::size_t k = 0; k < points.size(); ++k) {
       fitness.push_back(rows[k]->result.fitness);
       known.emplace(KeyOf(points[k]), *rows[k]);
-      if (rows[k]->worker != "cache")
+      if (rows[k]->worker != kCachedWorker)
         costs.Add({space.ToUnit(points[k]), static_cast<double>(rows[k]->result.physics_steps)});
       progress.best_fitness = std::max(progress.best_fitness, rows[k]->result.fitness);
     }

@@ -9,9 +9,8 @@
 // genomes this experiment has already simulated, each gene's difference measured in the spread
 // (standard deviation) of what was explored: a GA from the stance varies some genes far less
 // than their ranges, and those small differences decide between walking and falling. Nearby
-// genomes fall alike. Replayed from stored runs of the demo's shape (scripts/schedule_replay.py,
-// docs/benchmarks.md), it takes two workers from 1.936x one worker's rate to 1.954x (the mean of
-// four seeds; known costs would give 1.986x), and four from 3.59x to 3.62x (3.88x).
+// genomes fall alike. docs/benchmarks.md ("Scaling of a GA experiment") replays stored runs in
+// this order, in index order and longest first by the trials' actual times.
 //
 // Only the order changes. The results are stored by (generation, individual), and the optimiser
 // is told them in index order, so the run is the same whatever the order. A generation with no
@@ -46,8 +45,8 @@ class CostHistory {
 
 // The predicted cost of the genome at `unit`: the mean over its `neighbours` nearest samples,
 // each gene's difference over the samples' standard deviation in it (periodic genes the short
-// way round; genes the samples do not vary in are left out). Ties in distance are broken by
-// sample order. 0 for an empty history.
+// way round, about their circular mean; genes the samples do not vary in are left out). Ties in
+// distance are broken by sample order. 0 for an empty history.
 double PredictedCost(const evolve::SearchSpace& space, const std::vector<double>& unit,
                      const CostHistory& history, int neighbours = 3);
 

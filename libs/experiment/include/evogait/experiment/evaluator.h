@@ -37,8 +37,9 @@ class Evaluator {
  public:
   virtual ~Evaluator() = default;
   // Runs every job and calls on_done(index, outcome) once per job, never concurrently, in any
-  // order; returns when all are done. If on_done throws, no further callbacks are made and the
-  // exception is rethrown after the jobs in flight finish.
+  // order; returns when all are done. Jobs start in the order given, as workers free up (the
+  // runner puts the longest predicted first, dispatch_order.h). If on_done throws, no further
+  // callbacks are made and the exception is rethrown after the jobs in flight finish.
   virtual void Evaluate(const std::vector<EvaluationJob>& jobs,
                         const std::function<void(std::size_t, const EvaluationOutcome&)>& on_done) = 0;
 };

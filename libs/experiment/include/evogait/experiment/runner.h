@@ -26,6 +26,9 @@
 
 namespace evogait::experiment {
 
+// The worker named in the row of an evaluation copied from an earlier one (not simulated).
+inline constexpr const char* kCachedWorker = "cache";
+
 struct Progress {
   int generation = 0;        // the generation being evaluated (0-based)
   int generations = 0;
