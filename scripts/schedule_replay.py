@@ -57,7 +57,7 @@ def main():
     a = ap.parse_args()
     if a.workers < 1:
         ap.error("--workers must be at least 1")
-    print("| %d workers: database | experiment | dispatched | index order | longest first (bound) |" % a.workers)
+    print("| %d workers: database | experiment | dispatched | index order | longest first by actual time |" % a.workers)
     print("|---|---|---|---|---|")
     results = [x for path in a.db for x in replay(path, a.workers)]
     for p, e, r in results:
