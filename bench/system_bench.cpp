@@ -79,7 +79,7 @@ Run StoredRun(const std::string& db, std::int64_t id, int workers) {
   for (const auto& row : rows) {
     first = std::min(first, ts(row.created_at));
     last = std::max(last, ts(row.created_at));
-    if (row.worker == experiment::kCachedWorker) continue;
+    if (row.worker == kCachedWorker) continue;
     start = std::min(start, ts(row.created_at) - row.wall_time_s);
     busy += row.wall_time_s;
     ++simulated;

@@ -5,6 +5,7 @@
 #include <string>
 #include <thread>
 
+#include "evogait/common/worker_names.h"
 #include "evogait/dds/worker_filter.h"
 #include "evogait/service/cli.h"
 #include "evogait/service/run_app.h"
@@ -19,7 +20,7 @@ int main(int argc, char** argv) {
   cli.add_option("--threads", config.threads, "trials run at once (default: the cores)")->check(CLI::Range(1, 256));
   cli.add_option("--id", config.worker_id,
                  "worker id, at most " + std::to_string(evogait::dds::kMaxWorkerIdBytes) +
-                     " bytes (default: <host>-<pid>)");
+                     " bytes, not \"" + evogait::kCachedWorker + "\" (default: <host>-<pid>)");
   cli.add_option("--model", model_path, "robot URDF")->capture_default_str();
   evogait::service::AddLogLevelOption(cli, log_level);
   if (auto code = evogait::service::ParseCommandLine(cli, argc, argv)) return *code;

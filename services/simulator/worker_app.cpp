@@ -8,6 +8,7 @@
 
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
+#include "evogait/common/worker_names.h"
 #include "evogait/dds/convert.h"
 #include "evogait/dds/participant.h"
 #include "evogait/sim/robust.h"
@@ -43,6 +44,10 @@ struct WorkerApp::Dds {
 WorkerApp::WorkerApp(WorkerConfig config, std::shared_ptr<const sim::SimModel> model)
     : config_(std::move(config)), model_(std::move(model)) {
   if (config_.worker_id.empty()) config_.worker_id = HostName() + "-" + std::to_string(getpid());
+  if (config_.worker_id == kCachedWorker)
+    throw Error(ErrorCode::kInvalidArgument,
+                std::string("worker id: \"") + kCachedWorker +
+                    "\" is reserved (it marks evaluations copied, not simulated)");
   if (config_.threads < 1) config_.threads = 1;
   started_s_ = NowS();
   pool_ = std::make_unique<ThreadPool>(config_.threads);

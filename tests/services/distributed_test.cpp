@@ -168,6 +168,17 @@ TEST_F(Distributed, AWorkerIdLongerThanDiscoveryCarriesIsRefused) {
   EXPECT_NE(r.err.find("at most 200 bytes, not 201"), std::string::npos) << r.err;
 }
 
+// "cache" marks the evaluations an experiment copied instead of simulating: no worker may be
+// called that.
+TEST_F(Distributed, TheCacheWorkerIdIsRefused) {
+  const RunResult r = RunCommand(
+      "timeout 20 env FASTRTPS_DEFAULT_PROFILES_FILE=" + std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) +
+      "/config/dds/loopback.xml EVOGAIT_DDS_DOMAIN=" + std::to_string(TestDomain()) + " " +
+      BinDir() + "/evogait-simulator --threads 1 --id cache");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("\"cache\" is reserved"), std::string::npos) << r.err;
+}
+
 // SIGTERM stops every service cleanly (exit 0) while they exchange heartbeats; no listener
 // runs after its reader is gone.
 TEST_F(Distributed, ServicesStopCleanlyOnSigterm) {

@@ -20,14 +20,12 @@
 #include <optional>
 #include <string>
 
+#include "evogait/common/worker_names.h"
 #include "evogait/experiment/evaluator.h"
 #include "evogait/experiment/experiment_config.h"
 #include "evogait/store/store.h"
 
 namespace evogait::experiment {
-
-// The worker named in the row of an evaluation copied from an earlier one (not simulated).
-inline constexpr const char* kCachedWorker = "cache";
 
 struct Progress {
   int generation = 0;        // the generation being evaluated (0-based)
