@@ -85,6 +85,23 @@ TEST(MujocoWorld, ServosHoldTheirTargets) {
   }
 }
 
+// The servo's response time: one step's worth changes nothing, to the bit; four steps' worth
+// makes a different (softer) servo.
+TEST(MujocoWorld, ServoResponseTimeOfOneStepIsTheDefault) {
+  sim::PhysicsOptions physics;
+  auto run = [&](double response_s) {
+    sim::ServoOptions servo;
+    servo.velocity_response_s = response_s;
+    auto world = MakeMujocoWorld(*::Nao(), physics, servo);
+    world->Place(gait::NeutralPosture());
+    for (int i = 0; i < 200; ++i) world->Step();
+    return world->JointAngles();
+  };
+  const auto base = run(0.0);
+  EXPECT_EQ(run(physics.time_step_s), base);
+  EXPECT_NE(run(4 * physics.time_step_s), base);
+}
+
 // The same genome and options give bit-identical indicators in MuJoCo.
 TEST(MujocoWorld, Deterministic) {
   const auto g = ::GenomeFile("walking.json");

@@ -63,6 +63,25 @@ TEST(TrialOptions, ErrorsNameTheField) {
   EXPECT_NE(
       ErrorOf(R"({"engine": "mujoco", "servo": {"mode": "constraint"}})").find("trial.servo.mode"),
       std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"servo": {"velocity_response_s": -0.001}})")
+                .find("trial.servo.velocity_response_s"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"servo": {"mode": "constraint", "velocity_response_s": 0.002}})")
+                .find("only the explicit servo"),
+            std::string::npos);
+}
+
+// The servo's response time: none by default (one step), and then absent from the JSON, so the
+// options of every trial before it keep their form; when set it round-trips.
+TEST(TrialOptions, ServoResponseTime) {
+  const TrialOptions d;
+  EXPECT_EQ(d.servo.velocity_response_s, 0.0);
+  EXPECT_FALSE(ToJson(d)["servo"].contains("velocity_response_s"));
+  const TrialOptions o =
+      TrialOptionsFromJson(nlohmann::json::parse(R"({"servo": {"velocity_response_s": 0.002}})"));
+  EXPECT_EQ(o.servo.velocity_response_s, 0.002);
+  EXPECT_EQ(ToJson(o)["servo"]["velocity_response_s"], 0.002);
+  EXPECT_EQ(TrialOptionsFromJson(ToJson(o)).servo.velocity_response_s, 0.002);
 }
 
 // The servo's mode and armature: the explicit servo with 0.02 kg·m² by default (docs/simulator.md),

@@ -81,6 +81,28 @@ TEST(PhysicsWorld, ExplicitServoReachesTheCommandInOneStep) {
   }
 }
 
+// With a response time of four steps, the explicit servo's torque closes a quarter of the gap to
+// the commanded speed in one step (the same head yaw as above).
+TEST(PhysicsWorld, ExplicitServoWithAResponseTimeClosesItsShareOfTheGap) {
+  static const auto whole = SimModel::LoadFile(SimModel::DefaultUrdfPath(), Scope::kWholeBody);
+  const int head = whole->BodyOfJoint("HeadYaw");
+  ASSERT_GT(head, 0);
+  PhysicsOptions physics;
+  physics.time_step_s = 0.0005;
+  ServoOptions servo;
+  servo.velocity_response_s = 4 * physics.time_step_s;
+  PhysicsWorld w(*whole, physics, servo);
+  const std::vector<double> posture = whole->Posture(gait::NeutralPosture());
+  w.Place(gait::NeutralPosture());
+  std::vector<double> targets = posture;
+  constexpr double kOffsetRad = 2e-5;
+  targets[static_cast<std::size_t>(head)] += kOffsetRad;
+  w.SetBodyTargets(targets);
+  w.Step();
+  const double expected = 0.25 * servo.position_gain_per_s * kOffsetRad;
+  EXPECT_NEAR(w.BodyJointSpeeds()[static_cast<std::size_t>(head)], expected, 0.05 * expected);
+}
+
 // The constraint servo (the motor rows of the physics before the explicit servo) still holds a
 // standing posture, and it and the explicit servo both walk the committed gait forwards.
 TEST(PhysicsWorld, ConstraintServoStandsAndWalks) {

@@ -232,11 +232,13 @@ class MujocoWorld : public sim::Engine {
       const auto range = sim::ServoTorqueRange(lim, servo_, w);
       m_->actuator_forcerange[2 * a] = range.lower_n_m;
       m_->actuator_forcerange[2 * a + 1] = range.upper_n_m;
-      // The torque that brings the joint to the commanded speed within this step, given its
-      // own inertia (the diagonal of the joint-space mass matrix, armature included), inside the
-      // motor's range: what Bullet's explicit servo gives.
+      // The torque that brings the joint to the commanded speed within this step (or the
+      // servo's response time, if longer), given its own inertia (the diagonal of the
+      // joint-space mass matrix, armature included), inside the motor's range: what Bullet's
+      // explicit servo gives.
       const double inertia = d_->qM[m_->dof_Madr[dof_[b]]];
-      d_->ctrl[a] = std::clamp(inertia * (v - w) / m_->opt.timestep, range.lower_n_m, range.upper_n_m);
+      const double response_s = std::max(m_->opt.timestep, servo_.velocity_response_s);
+      d_->ctrl[a] = std::clamp(inertia * (v - w) / response_s, range.lower_n_m, range.upper_n_m);
     }
     d_->xfrc_applied[6 + 0] = force_x_;
     d_->xfrc_applied[6 + 1] = force_y_;

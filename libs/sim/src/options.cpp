@@ -87,6 +87,12 @@ void Validate(const TrialOptions& o) {
   RequireRange(o.servo.effort_scale, 0.01, 100.0, "trial.servo.effort_scale");
   RequireRange(o.servo.gearbox_efficiency, 0.05, 1.0, "trial.servo.gearbox_efficiency");
   RequireRange(o.servo.armature_kg_m2, 0.0, 1.0, "trial.servo.armature_kg_m2");
+  RequireRange(o.servo.velocity_response_s, 0.0, 1.0, "trial.servo.velocity_response_s");
+  if (o.servo.velocity_response_s > 0.0 && o.servo.mode != ServoMode::kExplicit)
+    ThrowInvalid(
+        "trial.servo.velocity_response_s: only the explicit servo has one (the constraint rows "
+        "reach the "
+        "commanded speed within the step)");
   RequireServoForEngine(o.engine, o.servo);
   if (1.0 / o.servo.control_rate_hz < o.physics.time_step_s * (1.0 - 1e-9))
     ThrowInvalid("trial.servo.control_rate_hz: the control period is shorter than the physics step");
@@ -174,9 +180,10 @@ TrialOptions TrialOptionsFromJson(const nlohmann::json& j, std::string_view path
   if (j.contains("servo")) {
     const std::string p = JoinPath(path, "servo");
     const auto& sj = j["servo"];
-    RequireObjectWithKeys(sj, p,
-                          {"control_rate_hz", "position_gain_per_s", "effort_scale",
-                           "torque_speed_limit", "gearbox_efficiency", "mode", "armature_kg_m2"});
+    RequireObjectWithKeys(
+        sj, p,
+        {"control_rate_hz", "position_gain_per_s", "effort_scale", "torque_speed_limit",
+         "gearbox_efficiency", "mode", "armature_kg_m2", "velocity_response_s"});
     ReadOptionalNumber(sj, "control_rate_hz", p, o.servo.control_rate_hz);
     ReadOptionalNumber(sj, "position_gain_per_s", p, o.servo.position_gain_per_s);
     ReadOptionalNumber(sj, "effort_scale", p, o.servo.effort_scale);
@@ -188,6 +195,7 @@ TrialOptions TrialOptionsFromJson(const nlohmann::json& j, std::string_view path
       o.servo.mode = ServoModeFromString(mode, JoinPath(p, "mode"));
     }
     ReadOptionalNumber(sj, "armature_kg_m2", p, o.servo.armature_kg_m2);
+    ReadOptionalNumber(sj, "velocity_response_s", p, o.servo.velocity_response_s);
   }
   if (j.contains("fitness")) {
     o.fitness = FitnessOptionsFromJson(j["fitness"], JoinPath(path, "fitness"), o.fitness);
@@ -197,37 +205,41 @@ TrialOptions TrialOptionsFromJson(const nlohmann::json& j, std::string_view path
 }
 
 nlohmann::json ToJson(const TrialOptions& o) {
-  return {{"duration_s", o.duration_s},
-          {"settle_s", o.settle_s},
-          {"blend_s", o.blend_s},
-          {"fall_torso_height_m", o.fall_torso_height_m},
-          {"fall_tilt_deg", o.fall_tilt_deg},
-          {"record_rate_hz", o.record_rate_hz},
-          {"start_noise_deg", o.start_noise_deg},
-          {"seed", o.seed},
-          {"physics",
-           {{"time_step_s", o.physics.time_step_s},
-            {"solver_iterations", o.physics.solver_iterations},
-            {"foot_friction", o.physics.foot_friction},
-            {"body_friction", o.physics.body_friction},
-            {"gravity_mps2", o.physics.gravity_mps2},
-            {"slope_deg", o.physics.slope_deg},
-            {"body_mass_scale", o.physics.body_mass_scale},
-            {"push_impulse_n_s", o.physics.push_impulse_n_s},
-            {"push_direction_rad", o.physics.push_direction_rad},
-            {"push_time_s", o.physics.push_time_s},
-            {"hard_stops", o.physics.hard_stops},
-            {"leg_collisions", o.physics.leg_collisions}}},
-          {"servo",
-           {{"control_rate_hz", o.servo.control_rate_hz},
-            {"position_gain_per_s", o.servo.position_gain_per_s},
-            {"effort_scale", o.servo.effort_scale},
-            {"torque_speed_limit", o.servo.torque_speed_limit},
-            {"gearbox_efficiency", o.servo.gearbox_efficiency},
-            {"mode", ToString(o.servo.mode)},
-            {"armature_kg_m2", o.servo.armature_kg_m2}}},
-          {"fitness", ToJson(o.fitness)},
-          {"engine", ToString(o.engine)}};
+  nlohmann::json j = {{"duration_s", o.duration_s},
+                      {"settle_s", o.settle_s},
+                      {"blend_s", o.blend_s},
+                      {"fall_torso_height_m", o.fall_torso_height_m},
+                      {"fall_tilt_deg", o.fall_tilt_deg},
+                      {"record_rate_hz", o.record_rate_hz},
+                      {"start_noise_deg", o.start_noise_deg},
+                      {"seed", o.seed},
+                      {"physics",
+                       {{"time_step_s", o.physics.time_step_s},
+                        {"solver_iterations", o.physics.solver_iterations},
+                        {"foot_friction", o.physics.foot_friction},
+                        {"body_friction", o.physics.body_friction},
+                        {"gravity_mps2", o.physics.gravity_mps2},
+                        {"slope_deg", o.physics.slope_deg},
+                        {"body_mass_scale", o.physics.body_mass_scale},
+                        {"push_impulse_n_s", o.physics.push_impulse_n_s},
+                        {"push_direction_rad", o.physics.push_direction_rad},
+                        {"push_time_s", o.physics.push_time_s},
+                        {"hard_stops", o.physics.hard_stops},
+                        {"leg_collisions", o.physics.leg_collisions}}},
+                      {"servo",
+                       {{"control_rate_hz", o.servo.control_rate_hz},
+                        {"position_gain_per_s", o.servo.position_gain_per_s},
+                        {"effort_scale", o.servo.effort_scale},
+                        {"torque_speed_limit", o.servo.torque_speed_limit},
+                        {"gearbox_efficiency", o.servo.gearbox_efficiency},
+                        {"mode", ToString(o.servo.mode)},
+                        {"armature_kg_m2", o.servo.armature_kg_m2}}},
+                      {"fitness", ToJson(o.fitness)},
+                      {"engine", ToString(o.engine)}};
+  // Written only when set, so that the options of every trial before it keep their JSON.
+  if (o.servo.velocity_response_s > 0.0)
+    j["servo"]["velocity_response_s"] = o.servo.velocity_response_s;
+  return j;
 }
 
 }  // namespace evogait::sim

@@ -361,12 +361,13 @@ void PhysicsWorld::Step() {
     const auto& lim = im.model.limits()[b];
     const double v = ServoVelocityCommand(im.targets[b], q, im.servo.position_gain_per_s, lim);
     if (im.servo.mode == ServoMode::kExplicit) {
-      // The torque that reaches the commanded speed within the step for the joint's own
-      // inertia, inside the motor's range, as the MuJoCo engine does.
+      // The torque that reaches the commanded speed within the step (or the servo's response
+      // time, if longer) for the joint's own inertia, inside the motor's range, as the MuJoCo
+      // engine does.
       const auto range = ServoTorqueRange(lim, im.servo, w);
-      const double tau =
-          std::clamp(im.joint_inertia_kg_m2[b - 1] * (v - w) / im.physics.time_step_s,
-                     range.lower_n_m, range.upper_n_m);
+      const double response_s = std::max(im.physics.time_step_s, im.servo.velocity_response_s);
+      const double tau = std::clamp(im.joint_inertia_kg_m2[b - 1] * (v - w) / response_s,
+                                    range.lower_n_m, range.upper_n_m);
       im.torques_n_m[b - 1] = tau;
       im.body->addJointTorque(i, btScalar(tau));
       continue;
