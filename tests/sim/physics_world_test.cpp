@@ -51,6 +51,27 @@ TEST(PhysicsWorld, ServosTrackTargetsWithinLimits) {
   EXPECT_GT(q[gait::Index(gait::LegJoint::kRAnkleRoll)], -0.80);
 }
 
+namespace {
+
+constexpr double kHeadOffsetRad = 2e-5;
+
+// The head yaw's speed after one step of the standing whole-body robot whose head target is
+// kHeadOffsetRad off its posture (a light subtree on a heavy, supported torso).
+double HeadYawSpeedAfterOneStep(const PhysicsOptions& physics, const ServoOptions& servo) {
+  static const auto whole = SimModel::LoadFile(SimModel::DefaultUrdfPath(), Scope::kWholeBody);
+  const int head = whole->BodyOfJoint("HeadYaw");
+  EXPECT_GT(head, 0);
+  PhysicsWorld w(*whole, physics, servo);
+  std::vector<double> targets = whole->Posture(gait::NeutralPosture());
+  w.Place(gait::NeutralPosture());
+  targets[static_cast<std::size_t>(head)] += kHeadOffsetRad;
+  w.SetBodyTargets(targets);
+  w.Step();
+  return w.BodyJointSpeeds()[static_cast<std::size_t>(head)];
+}
+
+}  // namespace
+
 // The explicit servo gives each joint the torque that reaches the commanded speed within one
 // step for the joint's own inertia, armature included. The head yaw of the standing whole-body
 // robot (a light subtree on a heavy, supported torso) gets a small target offset, so the torque
@@ -58,25 +79,14 @@ TEST(PhysicsWorld, ServosTrackTargetsWithinLimits) {
 // gain * offset, computed here. A wrong inertia (the armature left out of it, or missing from
 // Bullet's dynamics, at 0.5 kg·m² 30 times the head's own) would miss it by that factor.
 TEST(PhysicsWorld, ExplicitServoReachesTheCommandInOneStep) {
-  static const auto whole = SimModel::LoadFile(SimModel::DefaultUrdfPath(), Scope::kWholeBody);
-  const int head = whole->BodyOfJoint("HeadYaw");
-  ASSERT_GT(head, 0);
   // (Without armature the head's reaction turns the torso a little within the step, and the
   // joint overshoots by 13 %: the diagonal of the mass matrix ignores the coupling.)
   for (double armature : {0.02, 0.5}) {
     ServoOptions servo;
     servo.armature_kg_m2 = armature;
     ASSERT_EQ(servo.mode, ServoMode::kExplicit);
-    PhysicsWorld w(*whole, PhysicsOptions{}, servo);
-    const std::vector<double> posture = whole->Posture(gait::NeutralPosture());
-    w.Place(gait::NeutralPosture());
-    std::vector<double> targets = posture;
-    constexpr double kOffsetRad = 2e-5;
-    targets[static_cast<std::size_t>(head)] += kOffsetRad;
-    w.SetBodyTargets(targets);
-    w.Step();
-    const double expected = servo.position_gain_per_s * kOffsetRad;  // 1 mrad/s
-    EXPECT_NEAR(w.BodyJointSpeeds()[static_cast<std::size_t>(head)], expected, 0.05 * expected)
+    const double expected = servo.position_gain_per_s * kHeadOffsetRad;  // 1 mrad/s
+    EXPECT_NEAR(HeadYawSpeedAfterOneStep(PhysicsOptions{}, servo), expected, 0.05 * expected)
         << armature;
   }
 }
@@ -84,23 +94,12 @@ TEST(PhysicsWorld, ExplicitServoReachesTheCommandInOneStep) {
 // With a response time of four steps, the explicit servo's torque closes a quarter of the gap to
 // the commanded speed in one step (the same head yaw as above).
 TEST(PhysicsWorld, ExplicitServoWithAResponseTimeClosesItsShareOfTheGap) {
-  static const auto whole = SimModel::LoadFile(SimModel::DefaultUrdfPath(), Scope::kWholeBody);
-  const int head = whole->BodyOfJoint("HeadYaw");
-  ASSERT_GT(head, 0);
   PhysicsOptions physics;
   physics.time_step_s = 0.0005;
   ServoOptions servo;
   servo.velocity_response_s = 4 * physics.time_step_s;
-  PhysicsWorld w(*whole, physics, servo);
-  const std::vector<double> posture = whole->Posture(gait::NeutralPosture());
-  w.Place(gait::NeutralPosture());
-  std::vector<double> targets = posture;
-  constexpr double kOffsetRad = 2e-5;
-  targets[static_cast<std::size_t>(head)] += kOffsetRad;
-  w.SetBodyTargets(targets);
-  w.Step();
-  const double expected = 0.25 * servo.position_gain_per_s * kOffsetRad;
-  EXPECT_NEAR(w.BodyJointSpeeds()[static_cast<std::size_t>(head)], expected, 0.05 * expected);
+  const double expected = 0.25 * servo.position_gain_per_s * kHeadOffsetRad;
+  EXPECT_NEAR(HeadYawSpeedAfterOneStep(physics, servo), expected, 0.05 * expected);
 }
 
 // The constraint servo (the motor rows of the physics before the explicit servo) still holds a

@@ -75,5 +75,19 @@ TEST(Servo, BoundFollowsTheCommandedDirection) {
   EXPECT_DOUBLE_EQ(ServoTorqueBound(kLimits, Servo(), 12.8, 13.0), 0.0);
 }
 
+// The explicit torque: inertia x speed gap over the step, or over the response time when that is
+// longer, clipped to the range.
+TEST(Servo, ExplicitTorqueClosesTheGapWithinTheStepOrTheResponse) {
+  ServoOptions s = Servo();
+  const TorqueRange wide{-10.0, 10.0};
+  EXPECT_DOUBLE_EQ(ExplicitServoTorque(0.01, 1.0, 1.2, wide, s, 0.002), 1.0);  // 0.01 * 0.2 / 0.002
+  s.velocity_response_s = 0.008;
+  EXPECT_DOUBLE_EQ(ExplicitServoTorque(0.01, 1.0, 1.2, wide, s, 0.002), 0.25);
+  EXPECT_DOUBLE_EQ(ExplicitServoTorque(0.01, 1.0, 1.2, wide, s, 0.01),
+                   0.2);  // a step longer than it
+  EXPECT_DOUBLE_EQ(ExplicitServoTorque(0.01, 1.0, 1.2, {-0.1, 0.1}, s, 0.002), 0.1);
+  EXPECT_DOUBLE_EQ(ExplicitServoTorque(0.01, 1.2, 1.0, {-0.1, 0.1}, s, 0.002), -0.1);
+}
+
 }  // namespace
 }  // namespace evogait::sim

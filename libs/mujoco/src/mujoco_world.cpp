@@ -237,8 +237,7 @@ class MujocoWorld : public sim::Engine {
       // joint-space mass matrix, armature included), inside the motor's range: what Bullet's
       // explicit servo gives.
       const double inertia = d_->qM[m_->dof_Madr[dof_[b]]];
-      const double response_s = std::max(m_->opt.timestep, servo_.velocity_response_s);
-      d_->ctrl[a] = std::clamp(inertia * (v - w) / response_s, range.lower_n_m, range.upper_n_m);
+      d_->ctrl[a] = sim::ExplicitServoTorque(inertia, w, v, range, servo_, m_->opt.timestep);
     }
     d_->xfrc_applied[6 + 0] = force_x_;
     d_->xfrc_applied[6 + 1] = force_y_;

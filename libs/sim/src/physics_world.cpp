@@ -1,5 +1,7 @@
 #include "evogait/sim/physics_world.h"
 
+#include "evogait/sim/servo.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -364,10 +366,9 @@ void PhysicsWorld::Step() {
       // The torque that reaches the commanded speed within the step (or the servo's response
       // time, if longer) for the joint's own inertia, inside the motor's range, as the MuJoCo
       // engine does.
-      const auto range = ServoTorqueRange(lim, im.servo, w);
-      const double response_s = std::max(im.physics.time_step_s, im.servo.velocity_response_s);
-      const double tau = std::clamp(im.joint_inertia_kg_m2[b - 1] * (v - w) / response_s,
-                                    range.lower_n_m, range.upper_n_m);
+      const double tau =
+          ExplicitServoTorque(im.joint_inertia_kg_m2[b - 1], w, v,
+                              ServoTorqueRange(lim, im.servo, w), im.servo, im.physics.time_step_s);
       im.torques_n_m[b - 1] = tau;
       im.body->addJointTorque(i, btScalar(tau));
       continue;

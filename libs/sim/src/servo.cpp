@@ -31,4 +31,10 @@ double ServoTorqueBound(const ActuatorLimits& limits, const ServoOptions& servo,
   return command >= w ? std::max(0.0, t.upper_n_m) : std::max(0.0, -t.lower_n_m);
 }
 
+double ExplicitServoTorque(double inertia, double w, double command, const TorqueRange& range,
+                           const ServoOptions& servo, double time_step_s) {
+  const double response_s = std::max(time_step_s, servo.velocity_response_s);
+  return std::clamp(inertia * (command - w) / response_s, range.lower_n_m, range.upper_n_m);
+}
+
 }  // namespace evogait::sim

@@ -32,5 +32,11 @@ TorqueRange ServoTorqueRange(const ActuatorLimits& limits, const ServoOptions& s
 // else its lower end; never negative. For engines whose motor rows take one symmetric bound.
 double ServoTorqueBound(const ActuatorLimits& limits, const ServoOptions& servo, double joint_speed_rad_per_s,
                         double commanded_speed_rad_per_s);
+// The explicit servo's torque, the same in every engine: the torque that brings a joint of this
+// inertia (about its axis, armature included) from its speed to the commanded one within the
+// step, or within servo.velocity_response_s if that is longer, clipped to `range`.
+double ExplicitServoTorque(double inertia_kg_m2, double joint_speed_rad_per_s,
+                           double commanded_speed_rad_per_s, const TorqueRange& range,
+                           const ServoOptions& servo, double time_step_s);
 
 }  // namespace evogait::sim
