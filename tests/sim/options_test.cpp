@@ -71,17 +71,29 @@ TEST(TrialOptions, ErrorsNameTheField) {
             std::string::npos);
 }
 
-// The servo's response time: none by default (one step), and then absent from the JSON, so the
-// options of every trial before it keep their form; when set it round-trips.
+// The servo's response time: 2 ms by default, always in the explicit servo's JSON; 0 (one step,
+// the law before) and other values round-trip. The constraint servo has none: its JSON leaves it
+// out and still reads back, and a response time given with it is refused.
 TEST(TrialOptions, ServoResponseTime) {
   const TrialOptions d;
-  EXPECT_EQ(d.servo.velocity_response_s, 0.0);
-  EXPECT_FALSE(ToJson(d)["servo"].contains("velocity_response_s"));
-  const TrialOptions o =
-      TrialOptionsFromJson(nlohmann::json::parse(R"({"servo": {"velocity_response_s": 0.002}})"));
-  EXPECT_EQ(o.servo.velocity_response_s, 0.002);
-  EXPECT_EQ(ToJson(o)["servo"]["velocity_response_s"], 0.002);
-  EXPECT_EQ(TrialOptionsFromJson(ToJson(o)).servo.velocity_response_s, 0.002);
+  EXPECT_EQ(d.servo.velocity_response_s, 0.002);
+  EXPECT_EQ(ToJson(d)["servo"]["velocity_response_s"], 0.002);
+  const TrialOptions old_law =
+      TrialOptionsFromJson(nlohmann::json::parse(R"({"servo": {"velocity_response_s": 0}})"));
+  EXPECT_EQ(old_law.servo.velocity_response_s, 0.0);
+  EXPECT_EQ(ToJson(old_law)["servo"]["velocity_response_s"], 0.0);
+  EXPECT_EQ(TrialOptionsFromJson(ToJson(old_law)).servo.velocity_response_s, 0.0);
+  const TrialOptions slow =
+      TrialOptionsFromJson(nlohmann::json::parse(R"({"servo": {"velocity_response_s": 0.005}})"));
+  EXPECT_EQ(TrialOptionsFromJson(ToJson(slow)).servo.velocity_response_s, 0.005);
+
+  const TrialOptions rows =
+      TrialOptionsFromJson(nlohmann::json::parse(R"({"servo": {"mode": "constraint"}})"));
+  EXPECT_FALSE(ToJson(rows)["servo"].contains("velocity_response_s"));
+  EXPECT_EQ(TrialOptionsFromJson(ToJson(rows)).servo.mode, ServoMode::kConstraint);
+  EXPECT_NE(ErrorOf(R"({"servo": {"mode": "constraint", "velocity_response_s": 0}})")
+                .find("trial.servo.velocity_response_s: only the explicit servo"),
+            std::string::npos);
 }
 
 // The servo's mode and armature: the explicit servo with 0.02 kg·m² by default (docs/simulator.md),

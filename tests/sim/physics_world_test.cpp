@@ -102,6 +102,27 @@ TEST(PhysicsWorld, ExplicitServoWithAResponseTimeClosesItsShareOfTheGap) {
   EXPECT_NEAR(HeadYawSpeedAfterOneStep(physics, servo), expected, 0.05 * expected);
 }
 
+// The constraint servo has no response time: its rows reach the command within the step, and
+// the field changes nothing at a step finer than it.
+TEST(PhysicsWorld, ConstraintServoIgnoresTheResponseTime) {
+  PhysicsOptions physics;
+  physics.time_step_s = 0.0005;
+  auto run = [&](double response_s) {
+    ServoOptions rows;
+    rows.mode = ServoMode::kConstraint;
+    rows.velocity_response_s = response_s;
+    PhysicsWorld w(*Nao(), physics, rows);
+    w.Place(gait::NeutralPosture());
+    const auto pattern = gait::MakePattern(GenomeFile("walking.json"));
+    for (int k = 0; k < 50; ++k) {
+      w.SetTargets(gait::BlendedTargets(pattern, k / 100.0, 1.0));
+      for (int i = 0; i < 20; ++i) w.Step();
+    }
+    return w.JointAngles();
+  };
+  EXPECT_EQ(run(0.0), run(0.008));
+}
+
 // The constraint servo (the motor rows of the physics before the explicit servo) still holds a
 // standing posture, and it and the explicit servo both walk the committed gait forwards.
 TEST(PhysicsWorld, ConstraintServoStandsAndWalks) {

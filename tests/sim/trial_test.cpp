@@ -126,34 +126,35 @@ TEST(Trial, HalvingTheStepConverges) {
   EXPECT_LT(std::fabs(s1.indicators.distance_m - s2.indicators.distance_m), 0.01);
 }
 
-// A servo response time makes the servo the same law at every step. At the default step, a
-// response of one step is the servo as it was, to the bit. At a quarter of it, the default
-// servo is four times as stiff and the sliding `walking` gait travels 6 % less in 3 s; with the
-// response held at 2 ms it stays within 2 % of the 2 ms trial.
+// The servo's response time (2 ms by default) makes the servo the same law at every step. At
+// the default step, a response of one step (0, the law before) is the same servo, to the bit.
+// At a quarter of the step, the one-step servo is four times as stiff and the sliding `walking`
+// gait travels 6 % less in 3 s; with the default response it stays within 2 % of the 2 ms trial.
 TEST(Trial, AServoResponseTimeKeepsTheServoAtFinerSteps) {
   const auto walk = GenomeFile("walking.json");
   TrialOptions coarse;
   coarse.duration_s = 3.0;
-  TrialOptions coarse_response = coarse;
-  coarse_response.servo.velocity_response_s = coarse.physics.time_step_s;
+  ASSERT_EQ(coarse.servo.velocity_response_s, coarse.physics.time_step_s);
+  TrialOptions coarse_one_step = coarse;
+  coarse_one_step.servo.velocity_response_s = 0.0;
   const TrialResult a = EvaluateGait(*Nao(), walk, coarse);
-  const TrialResult a_response = EvaluateGait(*Nao(), walk, coarse_response);
-  EXPECT_EQ(a.indicators.distance_m, a_response.indicators.distance_m);
-  EXPECT_EQ(a.indicators.accumulated_deviation_m, a_response.indicators.accumulated_deviation_m);
+  const TrialResult a_one_step = EvaluateGait(*Nao(), walk, coarse_one_step);
+  EXPECT_EQ(a.indicators.distance_m, a_one_step.indicators.distance_m);
+  EXPECT_EQ(a.indicators.accumulated_deviation_m, a_one_step.indicators.accumulated_deviation_m);
 
   TrialOptions fine = coarse;
   fine.physics.time_step_s = coarse.physics.time_step_s / 4.0;
   fine.physics.solver_iterations = 50;
-  TrialOptions fine_response = fine;
-  fine_response.servo.velocity_response_s = coarse.physics.time_step_s;
+  TrialOptions fine_one_step = fine;
+  fine_one_step.servo.velocity_response_s = 0.0;
   const TrialResult b = EvaluateGait(*Nao(), walk, fine);
-  const TrialResult b_response = EvaluateGait(*Nao(), walk, fine_response);
+  const TrialResult b_one_step = EvaluateGait(*Nao(), walk, fine_one_step);
   ASSERT_FALSE(a.indicators.fell);
   ASSERT_FALSE(b.indicators.fell);
-  ASSERT_FALSE(b_response.indicators.fell);
+  ASSERT_FALSE(b_one_step.indicators.fell);
   const double d = a.indicators.distance_m;
-  EXPECT_GT(std::fabs(b.indicators.distance_m - d) / d, 0.04);
-  EXPECT_LT(std::fabs(b_response.indicators.distance_m - d) / d, 0.02);
+  EXPECT_GT(std::fabs(b_one_step.indicators.distance_m - d) / d, 0.04);
+  EXPECT_LT(std::fabs(b.indicators.distance_m - d) / d, 0.02);
 }
 
 // Invalid options or genomes are rejected before any physics runs.

@@ -88,11 +88,6 @@ void Validate(const TrialOptions& o) {
   RequireRange(o.servo.gearbox_efficiency, 0.05, 1.0, "trial.servo.gearbox_efficiency");
   RequireRange(o.servo.armature_kg_m2, 0.0, 1.0, "trial.servo.armature_kg_m2");
   RequireRange(o.servo.velocity_response_s, 0.0, 1.0, "trial.servo.velocity_response_s");
-  if (o.servo.velocity_response_s > 0.0 && o.servo.mode != ServoMode::kExplicit)
-    ThrowInvalid(
-        "trial.servo.velocity_response_s: only the explicit servo has one (the constraint rows "
-        "reach the "
-        "commanded speed within the step)");
   RequireServoForEngine(o.engine, o.servo);
   if (1.0 / o.servo.control_rate_hz < o.physics.time_step_s * (1.0 - 1e-9))
     ThrowInvalid("trial.servo.control_rate_hz: the control period is shorter than the physics step");
@@ -196,6 +191,10 @@ TrialOptions TrialOptionsFromJson(const nlohmann::json& j, std::string_view path
     }
     ReadOptionalNumber(sj, "armature_kg_m2", p, o.servo.armature_kg_m2);
     ReadOptionalNumber(sj, "velocity_response_s", p, o.servo.velocity_response_s);
+    if (sj.contains("velocity_response_s") && o.servo.mode != ServoMode::kExplicit)
+      ThrowInvalid(JoinPath(p, "velocity_response_s") +
+                   ": only the explicit servo has one (the constraint rows reach the commanded "
+                   "speed within the step)");
   }
   if (j.contains("fitness")) {
     o.fitness = FitnessOptionsFromJson(j["fitness"], JoinPath(path, "fitness"), o.fitness);
@@ -236,8 +235,9 @@ nlohmann::json ToJson(const TrialOptions& o) {
                         {"armature_kg_m2", o.servo.armature_kg_m2}}},
                       {"fitness", ToJson(o.fitness)},
                       {"engine", ToString(o.engine)}};
-  // Written only when set, so that the options of every trial before it keep their JSON.
-  if (o.servo.velocity_response_s > 0.0)
+  // Only the explicit servo has a response time; the constraint servo's JSON has none, so that
+  // it reads back.
+  if (o.servo.mode == ServoMode::kExplicit)
     j["servo"]["velocity_response_s"] = o.servo.velocity_response_s;
   return j;
 }

@@ -57,12 +57,13 @@ struct ServoOptions {
   // engines (docs/simulator.md "Servos").
   double armature_kg_m2 = 0.02;
   // The explicit servo's response: the time over which its torque would bring the joint to the
-  // commanded speed, at least one physics step. 0 (the default): one step, whatever the step,
-  // so the servo gets stiffer as the step shrinks. A fixed time (such as 0.002, the default
-  // step) makes the servo the same law at every step: the same trial at 0.5 ms then differs
-  // from 2 ms by 0.2-0.6 % on the committed gaits that walk, instead of 0.9-2.9 %
-  // (docs/simulator.md).
-  double velocity_response_s = 0.0;
+  // commanded speed, at least one physics step. The default, 2 ms (the default step), makes the
+  // servo the same law at every step up to 2 ms: the same trial at 0.5 ms then differs from
+  // 2 ms by 0.2-0.6 % on the committed gaits that walk, instead of 0.9-2.9 % with one step
+  // (docs/simulator.md). 0: one step, whatever the step, so the servo gets stiffer as the step
+  // shrinks (the law before). The constraint servo has no response time: its rows reach the
+  // command within the step, and it ignores this field.
+  double velocity_response_s = 0.002;
 };
 
 enum class FitnessPreset {
