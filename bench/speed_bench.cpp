@@ -326,7 +326,7 @@ int main(int argc, char** argv) {
   double noise_deg = 0.2;
   std::string gaits = "walking,robust,transfer,transfer-fast";
   std::string accuracy_gaits =
-      "walking,robust,transfer,transfer-fast,transfer-explicit,cmaes-stepping,fast-shuffle,standing";
+      "walking,robust,transfer,transfer-fast,transfer-explicit,transfer-response,cmaes-stepping,fast-shuffle,standing";
   std::string sections = "speed,accuracy,overhead";
   app.add_option("--rounds", rounds, "interleaved timing rounds")->check(CLI::Range(1, 100));
   app.add_option("--seeds", seeds, "noisy start postures per gait and setting")

@@ -168,7 +168,7 @@ fi
 
 if [ "$robustness" = 1 ]; then
   log "robustness (evogait-sim validate --conditions 50 --seed 1000, and at the reference physics, $(nproc) at a time)"
-  for g in fast-shuffle robust walking transfer transfer-fast transfer-explicit cmaes-stepping; do
+  for g in fast-shuffle robust walking transfer transfer-fast transfer-explicit transfer-response cmaes-stepping; do
     pool_run "$bin/evogait-sim" validate --genome "$EVOGAIT_ROOT/config/genomes/$g.json" --conditions 50 \
       --seed 1000 > "$out/validate-$g.json"
     pool_run "$bin/evogait-sim" validate --genome "$EVOGAIT_ROOT/config/genomes/$g.json" --conditions 50 \

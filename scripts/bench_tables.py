@@ -116,7 +116,7 @@ def robustness_table(out_dir, machine):
     out += ("| genome | physics of the conditions | nominal speed, m/s | survival | speed median, m/s | speed p10, m/s "
             "| lateral / distance, median | slip / speed, median |\n")
     out += "|---|---|---|---|---|---|---|---|\n"
-    for name in ("fast-shuffle", "robust", "walking", "transfer", "transfer-fast", "transfer-explicit", "cmaes-stepping"):
+    for name in ("fast-shuffle", "robust", "walking", "transfer", "transfer-fast", "transfer-explicit", "transfer-response", "cmaes-stepping"):
         for suffix, physics in (("", "the default distribution"), ("-reference", reference_label())):
             p = os.path.join(out_dir, "validate-%s%s.json" % (name, suffix))
             if not os.path.exists(p) or os.path.getsize(p) == 0:
