@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <numeric>
 #include <utility>
 
@@ -23,11 +24,17 @@ namespace {
 // The difference of two unit coordinates of dimension d, periodic ones the short way round.
 double Difference(const evolve::SearchSpace& space, std::size_t d, double a, double b) {
   double diff = std::abs(a - b);
-  if (d < space.size() && space.dims[d].periodic) {
+  if (space.dims[d].periodic) {
     diff = std::fmod(diff, 1.0);
     diff = std::min(diff, 1.0 - diff);
   }
   return diff;
+}
+
+// Every genome, pending or in the history, has one unit coordinate per dimension of the space:
+// the runner makes them all from it, so another length is a bug (docs: common/error.h).
+void RequireDims(const evolve::SearchSpace& space, const std::vector<double>& unit) {
+  if (unit.size() != space.size()) std::abort();
 }
 
 // Spreads below this count as none: a gene held at one value can still sum to a spread of 1e-17.
@@ -38,24 +45,21 @@ constexpr double kNoSpread = 1e-9;
 // across the wrap (phases near both ends of the range) has the small spread it really has.
 std::vector<double> Spread(const evolve::SearchSpace& space, const CostHistory& history) {
   const auto& samples = history.samples();
-  std::size_t dims = 0;
-  for (const auto& s : samples) dims = std::max(dims, s.unit.size());
-  std::vector<double> spread(dims, 0.0);
+  std::vector<double> spread(space.size(), 0.0);
   if (samples.empty()) return spread;
+  for (const auto& s : samples) RequireDims(space, s.unit);
   const double n = static_cast<double>(samples.size());
-  for (std::size_t d = 0; d < dims; ++d) {
-    const bool periodic = d < space.size() && space.dims[d].periodic;
+  for (std::size_t d = 0; d < space.size(); ++d) {
     double mean = 0.0, sin_sum = 0.0, cos_sum = 0.0;
     for (const auto& s : samples) {
-      const double u = d < s.unit.size() ? s.unit[d] : 0.0;
-      mean += u / n;
-      sin_sum += std::sin(2.0 * M_PI * u);
-      cos_sum += std::cos(2.0 * M_PI * u);
+      mean += s.unit[d] / n;
+      sin_sum += std::sin(2.0 * M_PI * s.unit[d]);
+      cos_sum += std::cos(2.0 * M_PI * s.unit[d]);
     }
-    if (periodic) mean = std::atan2(sin_sum, cos_sum) / (2.0 * M_PI);
+    if (space.dims[d].periodic) mean = std::atan2(sin_sum, cos_sum) / (2.0 * M_PI);
     double sum = 0.0;
     for (const auto& s : samples) {
-      const double diff = Difference(space, d, d < s.unit.size() ? s.unit[d] : 0.0, mean);
+      const double diff = Difference(space, d, s.unit[d], mean);
       sum += diff * diff;
     }
     spread[d] = std::sqrt(sum / n);
@@ -67,13 +71,13 @@ std::vector<double> Spread(const evolve::SearchSpace& space, const CostHistory& 
 double Predict(const evolve::SearchSpace& space, const std::vector<double>& unit,
                const CostHistory& history, const std::vector<double>& spread, int neighbours) {
   const auto& samples = history.samples();
+  RequireDims(space, unit);
   if (samples.empty() || neighbours <= 0) return 0.0;
   std::vector<std::pair<double, std::size_t>> by_distance;
   by_distance.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     double sum = 0.0;
-    const std::size_t n = std::min({unit.size(), samples[i].unit.size(), spread.size()});
-    for (std::size_t d = 0; d < n; ++d) {
+    for (std::size_t d = 0; d < space.size(); ++d) {
       if (spread[d] <= 0.0) continue;  // a gene the history never varied tells nothing
       const double z = Difference(space, d, unit[d], samples[i].unit[d]) / spread[d];
       sum += z * z;

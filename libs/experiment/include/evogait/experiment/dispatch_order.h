@@ -25,7 +25,7 @@
 namespace evogait::experiment {
 
 struct TrialCost {
-  std::vector<double> unit;  // the genome in the search space's unit coordinates
+  std::vector<double> unit;  // the genome in the search space's unit coordinates, one per dimension
   double physics_steps = 0;  // what its trial cost
 };
 
@@ -46,7 +46,8 @@ class CostHistory {
 // The predicted cost of the genome at `unit`: the mean over its `neighbours` nearest samples,
 // each gene's difference over the samples' standard deviation in it (periodic genes the short
 // way round, about their circular mean; genes the samples do not vary in are left out). Ties in
-// distance are broken by sample order. 0 for an empty history.
+// distance are broken by sample order. 0 for an empty history. Every genome, `unit` and the
+// samples', has one coordinate per dimension of `space`; another length aborts (a bug).
 double PredictedCost(const evolve::SearchSpace& space, const std::vector<double>& unit,
                      const CostHistory& history, int neighbours = 3);
 
