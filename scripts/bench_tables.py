@@ -136,7 +136,7 @@ PHYSICS_STAGES = (
     ("motors", "bullet", "+ torque-speed limit"),
     ("motors-stops", "bullet", "+ hard stops"),
     ("collisions", "bullet", "+ leg collisions (the default until the explicit servo)"),
-    ("honest", "bullet", "+ explicit servo with rotor inertia (all of it: the default)"),
+    ("honest", "bullet", "+ explicit servo with rotor inertia and a 2 ms response (all of it: the default)"),
     ("honest", "mujoco", "all of it, in MuJoCo"),
 )
 
