@@ -11,6 +11,7 @@
 #include "evogait/gait/cpg.h"
 #include "evogait/gait/genome.h"
 #include "evogait/sim/engine.h"
+#include "evogait/sim/options.h"
 
 namespace evogait::bench {
 
@@ -26,6 +27,15 @@ inline gait::Genome CommittedGenome(const std::string& name) {
   std::stringstream ss;
   ss << in.rdbuf();
   return gait::GenomeFromJson(ParseJson(ss.str(), path));
+}
+
+// Committed trial options, config/physics/NAME.json (the physics stages of docs/simulator.md).
+inline sim::TrialOptions CommittedOptions(const std::string& name) {
+  const std::string path = std::string(EVOGAIT_CONFIG_DIR) + "/physics/" + name + ".json";
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return sim::TrialOptionsFromJson(ParseJson(ss.str(), path));
 }
 
 // Places `world` and steps it through a trial's exact schedule (settle, then the CPG's blended

@@ -33,6 +33,7 @@ using namespace evogait;
 namespace {
 
 using bench::CommittedGenome;
+using bench::CommittedOptions;
 using bench::Nao;
 
 double Now() {
@@ -105,13 +106,6 @@ void Parallel(std::vector<std::function<void()>>& jobs, int threads) {
   for (auto& th : pool) th.join();
 }
 
-// The physics before the explicit servo: Bullet's motor constraint rows, no armature.
-sim::TrialOptions ConstraintServo(sim::TrialOptions o) {
-  o.servo.mode = sim::ServoMode::kConstraint;
-  o.servo.armature_kg_m2 = 0.0;
-  return o;
-}
-
 void SpeedSection(const std::vector<std::string>& gaits, int rounds) {
   std::cout << "### Ours against MuJoCo\n\n"
             << "The default trial (1 s settle + 10 s gait at a 2 ms step, 10 solver iterations) in "
@@ -119,7 +113,7 @@ void SpeedSection(const std::vector<std::string>& gaits, int rounds) {
             << rounds
             << " interleaved rounds, medians. Bullet runs the default explicit servo and, for "
                "comparison, the servo as constraint rows without armature (the physics before "
-               "it).\n\n"
+               "it, config/physics/collisions.json).\n\n"
             << "| gait | Bullet: steps/s | MuJoCo: steps/s | **Bullet / MuJoCo** | Bullet outcome "
                "| MuJoCo outcome | constraint servo: steps/s | constraint servo / MuJoCo |\n"
             << "|---|---|---|---|---|---|---|---|\n";
@@ -131,7 +125,7 @@ void SpeedSection(const std::vector<std::string>& gaits, int rounds) {
     for (int r = 0; r < rounds; ++r) {
       auto x = TimeTrial(g, Options(0.002, 10));
       auto y = TimeTrial(g, Options(0.002, 10, sim::EngineKind::kMujoco));
-      auto z = TimeTrial(g, ConstraintServo(Options(0.002, 10)));
+      auto z = TimeTrial(g, CommittedOptions("collisions"));
       b.push_back(x.steps_per_s);
       m.push_back(y.steps_per_s);
       c.push_back(z.steps_per_s);

@@ -120,8 +120,8 @@ if [ "$physics" = 1 ]; then
 fi
 
 if [ "$only_robustness" = 0 ]; then
-  log "trial throughput (trial_bench, 3 repetitions)"
-  "$bin/trial_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+  log "trial throughput (trial_bench, 5 repetitions, interleaved)"
+  "$bin/trial_bench" --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
     --benchmark_format=json --benchmark_min_time=1 > "$out/trial.json"
 
   log "trial speed against MuJoCo and the 0.5 ms reference (speed_bench)"

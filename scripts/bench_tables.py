@@ -42,7 +42,7 @@ def trial_table(path, machine):
         steps, rtf = rows[key]
         return "| %s | %s | %s | %.1fk | %.1f× | **%.2f** |\n" % (label, step, iterations, steps / 1000, rtf, steps / bare[0])
 
-    out = header(machine, "build/bin/trial_bench --benchmark_repetitions=3 (medians)")
+    out = header(machine, "build/bin/trial_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true (medians)")
     out += "| run | step | solver iterations | physics steps/s | × real time | steps/s vs bare stepping |\n"
     out += "|---|---|---|---|---|---|\n"
     out += line("bare stepping, standing (reference: no CPG, no indicators)", "BM_BareStanding/real_time", "2 ms", 10)
