@@ -14,10 +14,25 @@ EVOGAIT_PACKAGES=(
 
 log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
 
-# A DDS domain for a run of our own: 1-100. A domain's UDP ports are 7400 + 250 * domain + a few;
-# above 101 they fall into Linux's ephemeral range (32768-60999), where any outgoing connection
-# may hold them.
-random_dds_domain() { echo $((RANDOM % 100 + 1)); }
+# A DDS domain for a run of our own, exported as EVOGAIT_DDS_DOMAIN: the first of 100 down to 1
+# whose lock file this shell can lock, the same files the tests lock (tests/test_domain.h, from
+# 1 up), so that scripts and tests running at once never share a domain. The lock is held on a
+# descriptor until the shell and the services it started have exited. Call it in the script's
+# own shell, not in $( ): a subshell's lock ends with it. A domain's UDP ports are
+# 7400 + 250 * domain + a few; above 101 they fall into Linux's ephemeral range (32768-60999),
+# where any outgoing connection may hold them.
+lock_dds_domain() {
+  local d fd
+  for d in $(seq 100 -1 1); do
+    exec {fd}>>"/tmp/evogait-test-dds-domain-$d.lock" 2>/dev/null || continue
+    if flock -n "$fd"; then
+      export EVOGAIT_DDS_DOMAIN="$d"
+      return 0
+    fi
+    exec {fd}>&-
+  done
+  export EVOGAIT_DDS_DOMAIN=$((RANDOM % 100 + 1))  # every domain locked: take one at random
+}
 
 ensure_packages() {
   local missing=()

@@ -19,6 +19,7 @@ With --profile discovery-server every process is a client of a fast-discovery-se
 Prints one markdown table row per run (--header prints the header first).
 """
 import argparse
+import fcntl
 import json
 import os
 import random
@@ -101,11 +102,33 @@ def wait_for(pred, timeout_s, step_s=0.02):
     return pred()
 
 
+_domain_lock = None  # the open lock file: the lock lasts as long as this process
+
+
+def lock_dds_domain():
+    """A DDS domain of 1-100 for this run alone, as scripts/common.sh's lock_dds_domain picks it:
+    the first of 100 down to 1 whose lock file (the tests' own, tests/test_domain.h) this process
+    can lock. Above 101 DDS's ports fall into Linux's ephemeral range (32768-60999), where any
+    process's outgoing socket can hold one first."""
+    global _domain_lock
+    for d in range(100, 0, -1):
+        try:
+            f = open("/tmp/evogait-test-dds-domain-%d.lock" % d, "a")
+        except OSError:
+            continue
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            f.close()
+            continue
+        _domain_lock = f
+        return d
+    return random.Random(os.getpid()).randint(1, 100)  # every domain locked
+
+
 def run_farm(args, tmp):
     env = dict(os.environ)
-    # EVOGAIT_DDS_DOMAIN if set, else a domain of 1-100: above 101 DDS's ports fall into Linux's
-    # ephemeral range (32768-60999), where any process's outgoing socket can hold one first.
-    env["EVOGAIT_DDS_DOMAIN"] = os.environ.get("EVOGAIT_DDS_DOMAIN") or str(random.Random(os.getpid()).randint(1, 100))
+    env["EVOGAIT_DDS_DOMAIN"] = os.environ.get("EVOGAIT_DDS_DOMAIN") or str(lock_dds_domain())
     with open(os.path.join(tmp, "domain.txt"), "w") as f:
         f.write(env["EVOGAIT_DDS_DOMAIN"] + "\n")
     procs = []

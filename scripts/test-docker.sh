@@ -26,7 +26,7 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-source "$root/scripts/common.sh"  # random_dds_domain; before the log() below, which replaces its own
+source "$root/scripts/common.sh"  # lock_dds_domain; before the log() below, which replaces its own
 cache="${EVOGAIT_DOCKER_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/evogait-docker}"
 network="${EVOGAIT_DOCKER_NETWORK:-auto}"
 network_why="EVOGAIT_DOCKER_NETWORK=$network"
@@ -314,7 +314,8 @@ while (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; do port=$((port + 1)); d
 token="test-$RANDOM$RANDOM"
 export EVOGAIT_TAG="$tag" EVOGAIT_IMAGE_PREFIX=evogait EVOGAIT_GATEWAY_ADDRESS=127.0.0.1 \
   EVOGAIT_GATEWAY_PORT="$port" EVOGAIT_API_TOKEN="$token" EVOGAIT_DATA_VOLUME="$volume" \
-  EVOGAIT_DDS_DOMAIN=$(random_dds_domain) EVOGAIT_SIMULATOR_THREADS=1 EVOGAIT_POLL=0.5
+  EVOGAIT_SIMULATOR_THREADS=1 EVOGAIT_POLL=0.5
+lock_dds_domain
 unset EVOGAIT_DDS_PROFILE EVOGAIT_DISCOVERY_SERVER EVOGAIT_DISCOVERY_PORT
 if [ "$discovery" = 1 ]; then
   export EVOGAIT_DISCOVERY_PORT=$((21000 + RANDOM % 2000))

@@ -5,7 +5,7 @@
 #   scripts/test-web.sh [--screenshots DIR]     (run by scripts/test.sh after the build)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-source "$root/scripts/common.sh"  # random_dds_domain
+source "$root/scripts/common.sh"  # lock_dds_domain
 build="${EVOGAIT_BUILD:-$root/build}"
 bin="$build/bin"
 shots=""
@@ -23,8 +23,7 @@ trap cleanup EXIT INT TERM
 port=$((19000 + RANDOM % 2000))
 while (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; do port=$((port + 1)); done
 export FASTRTPS_DEFAULT_PROFILES_FILE="$root/config/dds/loopback.xml"
-EVOGAIT_DDS_DOMAIN=$(random_dds_domain)
-export EVOGAIT_DDS_DOMAIN
+lock_dds_domain
 "$bin/evogait-evolution" --db "$dir/results.sqlite" --poll 0.3 2>"$dir/evolution.log" & pids+=($!)
 "$bin/evogait-simulator" --threads 2 --id web-test-worker 2>"$dir/simulator.log" & pids+=($!)
 "$bin/evogait-gateway" --db "$dir/results.sqlite" --port "$port" --web "$build/web" 2>"$dir/gateway.log" & pids+=($!)
