@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
 #include "evogait/gait/cpg.h"
 #include "evogait/gait/genome.h"
@@ -20,22 +21,30 @@ inline const sim::SimModel& Nao() {
   return *model;
 }
 
-// A committed genome, config/genomes/NAME.json.
-inline gait::Genome CommittedGenome(const std::string& name) {
-  const std::string path = std::string(EVOGAIT_CONFIG_DIR) + "/genomes/" + name + ".json";
+// The text of a committed file, config/DIR/NAME.json; a missing file is an error, not an empty
+// text.
+inline std::string CommittedFile(const std::string& dir, const std::string& name,
+                                 std::string& path) {
+  path = std::string(EVOGAIT_CONFIG_DIR) + "/" + dir + "/" + name + ".json";
   std::ifstream in(path);
+  if (!in) throw Error(ErrorCode::kNotFound, "cannot read " + path);
   std::stringstream ss;
   ss << in.rdbuf();
-  return gait::GenomeFromJson(ParseJson(ss.str(), path));
+  return ss.str();
+}
+
+// A committed genome, config/genomes/NAME.json.
+inline gait::Genome CommittedGenome(const std::string& name) {
+  std::string path;
+  const std::string text = CommittedFile("genomes", name, path);
+  return gait::GenomeFromJson(ParseJson(text, path));
 }
 
 // Committed trial options, config/physics/NAME.json (the physics stages of docs/simulator.md).
 inline sim::TrialOptions CommittedOptions(const std::string& name) {
-  const std::string path = std::string(EVOGAIT_CONFIG_DIR) + "/physics/" + name + ".json";
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return sim::TrialOptionsFromJson(ParseJson(ss.str(), path));
+  std::string path;
+  const std::string text = CommittedFile("physics", name, path);
+  return sim::TrialOptionsFromJson(ParseJson(text, path));
 }
 
 // Places `world` and steps it through a trial's exact schedule (settle, then the CPG's blended

@@ -24,7 +24,8 @@ log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
 lock_dds_domain() {
   local d fd
   for d in $(seq 100 -1 1); do
-    exec {fd}>>"/tmp/evogait-test-dds-domain-$d.lock" 2>/dev/null || continue
+    # Braced: a bare `exec ... 2>/dev/null` would send the rest of the script's stderr there.
+    { exec {fd}>>"/tmp/evogait-test-dds-domain-$d.lock"; } 2>/dev/null || continue
     if flock -n "$fd"; then
       export EVOGAIT_DDS_DOMAIN="$d"
       return 0

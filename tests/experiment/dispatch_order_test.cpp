@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "evogait/common/error.h"
+
 namespace evogait::experiment {
 namespace {
 
@@ -134,6 +136,32 @@ TEST(DispatchOrder, HistoryKeepsTheMostRecent) {
   CostHistory none(0);
   none.Add({{0.5, 0.5}, 1});
   EXPECT_TRUE(none.samples().empty());
+}
+
+// A genome of another length than the space's dimensions, pending or in the history, is a bug:
+// an internal error, never a read past the end.
+TEST(DispatchOrder, AGenomeOfAnotherLengthIsAnInternalError) {
+  const auto space = Space(false);
+  CostHistory h;
+  h.Add({{0.2, 0.4}, 100});
+  auto code_of = [](const auto& f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      return e.code();
+    }
+    return ErrorCode::kInvalidArgument;  // not thrown at all: fails the comparisons below
+  };
+  EXPECT_EQ(code_of([&] { PredictedCost(space, {0.5}, h); }), ErrorCode::kInternal);
+  EXPECT_EQ(code_of([&] {
+              LongestPredictedFirst(space, {{0.5, 0.5}, {0.5, 0.5, 0.5}}, h);
+            }),
+            ErrorCode::kInternal);
+  EXPECT_EQ(code_of([&] { LongestPredictedFirst(space, {{0.5}}, CostHistory{}); }),
+            ErrorCode::kInternal);
+  CostHistory ragged = h;
+  ragged.Add({{0.1, 0.2, 0.3}, 50});
+  EXPECT_EQ(code_of([&] { PredictedCost(space, {0.5, 0.5}, ragged); }), ErrorCode::kInternal);
 }
 
 }  // namespace evogait::experiment

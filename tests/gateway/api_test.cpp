@@ -809,6 +809,28 @@ TEST_F(GatewayTest, OpenApiDescribesEveryRoute) {
   check_refs(doc);
 }
 
+// The OpenAPI schema of the trial options names every field the gateway returns in them (the
+// options' own JSON, as GET /experiments/{id} carries it), for both servos, and no other.
+TEST_F(GatewayTest, OpenApiTrialOptionsNameEveryField) {
+  const json doc = json::parse(Get("/api/v1/openapi.json").body);
+  const json& schema = doc["components"]["schemas"]["TrialOptions"];
+  auto keys = [](const json& object) {
+    std::set<std::string> k;
+    for (const auto& item : object.items()) k.insert(item.key());
+    return k;
+  };
+  sim::TrialOptions rows;
+  rows.servo.mode = sim::ServoMode::kConstraint;
+  const json explicit_servo = sim::ToJson(sim::TrialOptions{}),
+             constraint_servo = sim::ToJson(rows);
+  EXPECT_EQ(keys(schema["properties"]), keys(explicit_servo));
+  EXPECT_EQ(keys(schema["properties"]["physics"]["properties"]), keys(explicit_servo["physics"]));
+  std::set<std::string> servo = keys(explicit_servo["servo"]);
+  EXPECT_TRUE(servo.count("velocity_response_s"));
+  EXPECT_FALSE(constraint_servo["servo"].contains("velocity_response_s"));
+  EXPECT_EQ(keys(schema["properties"]["servo"]["properties"]), servo);
+}
+
 // Bad requests of every kind get a 4xx with a JSON error naming the problem, and the database
 // is unchanged afterwards.
 TEST_F(GatewayTest, BadInputsAreRejectedWithoutChanges) {

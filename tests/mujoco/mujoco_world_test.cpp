@@ -87,7 +87,7 @@ TEST(MujocoWorld, ServosHoldTheirTargets) {
 
 // The servo's response time: at the default step, one step's worth (0, the law before) and the
 // default 2 ms are the same servo, to the bit; four steps' worth makes a different (softer) one.
-TEST(MujocoWorld, ServoResponseTimeOfOneStepIsTheDefault) {
+TEST(MujocoWorld, AResponseTimeOfOneStepIsTheOneStepLaw) {
   sim::PhysicsOptions physics;
   auto run = [&](double response_s) {
     sim::ServoOptions servo;

@@ -100,6 +100,37 @@ TEST(Store, MigratesFromEveryEarlierVersion) {
   }
 }
 
+// Experiments stored before the servo's response time became 2 ms by default get the one-step
+// law they ran on written into their configuration (0010); a configuration that names a
+// response time, a constraint-servo one and one without servo options keep theirs.
+TEST(Store, StoredExplicitServoExperimentsKeepTheirOneStepLaw) {
+  TempDir dir;
+  const auto path = dir.File("old.sqlite");
+  std::int64_t before = 0, named = 0, rows = 0, bare = 0;
+  {
+    auto old = Store::OpenAtVersion(path, 9);
+    before = old->CreateExperiment(
+        "before", "ga", R"({"trial":{"servo":{"mode":"explicit","armature_kg_m2":0.02}}})", 1, 4);
+    named = old->CreateExperiment(
+        "named", "ga", R"({"trial":{"servo":{"mode":"explicit","velocity_response_s":0.004}}})", 1,
+        4);
+    rows =
+        old->CreateExperiment("rows", "ga", R"({"trial":{"servo":{"mode":"constraint"}}})", 1, 4);
+    bare = old->CreateExperiment("bare", "ga", "{}", 1, 4);
+  }
+  Store::Open(path);
+  auto response = [&](std::int64_t id, const std::string& test) {
+    return QueryInt(
+        path, "SELECT COUNT(*) FROM experiments WHERE id = " + std::to_string(id) + " AND " + test);
+  };
+  const std::string field = "json_extract(config, '$.trial.servo.velocity_response_s')";
+  EXPECT_EQ(response(before, field + " = 0"), 1);
+  EXPECT_EQ(response(before, "json_extract(config, '$.trial.servo.armature_kg_m2') = 0.02"), 1);
+  EXPECT_EQ(response(named, field + " = 0.004"), 1);
+  EXPECT_EQ(response(rows, field + " IS NULL"), 1);
+  EXPECT_EQ(response(bare, "config = '{}'"), 1);
+}
+
 // Opening twice is a no-op for the schema; a newer file is refused.
 TEST(Store, ReopenAndNewerSchema) {
   TempDir dir;

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstdlib>
 #include <numeric>
+#include <string>
 #include <utility>
+
+#include "evogait/common/error.h"
 
 namespace evogait::experiment {
 
@@ -32,9 +34,14 @@ double Difference(const evolve::SearchSpace& space, std::size_t d, double a, dou
 }
 
 // Every genome, pending or in the history, has one unit coordinate per dimension of the space:
-// the runner makes them all from it, so another length is a bug (docs: common/error.h).
+// the runner makes them all from it, so another length is a bug. It fails the experiment with
+// an internal error rather than read past a vector's end.
 void RequireDims(const evolve::SearchSpace& space, const std::vector<double>& unit) {
-  if (unit.size() != space.size()) std::abort();
+  if (unit.size() != space.size())
+    throw Error(ErrorCode::kInternal, "dispatch order: a genome with " +
+                                          std::to_string(unit.size()) +
+                                          " coordinates in a search space of " +
+                                          std::to_string(space.size()) + " dimensions");
 }
 
 // Spreads below this count as none: a gene held at one value can still sum to a spread of 1e-17.
@@ -104,6 +111,7 @@ std::vector<std::size_t> LongestPredictedFirst(const evolve::SearchSpace& space,
                                                const CostHistory& history, int neighbours) {
   std::vector<std::size_t> order(pending.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
+  for (const auto& unit : pending) RequireDims(space, unit);
   if (history.samples().empty()) return order;
   const std::vector<double> spread = Spread(space, history);
   std::vector<double> cost(pending.size());

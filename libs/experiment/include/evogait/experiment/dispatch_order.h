@@ -47,7 +47,8 @@ class CostHistory {
 // each gene's difference over the samples' standard deviation in it (periodic genes the short
 // way round, about their circular mean; genes the samples do not vary in are left out). Ties in
 // distance are broken by sample order. 0 for an empty history. Every genome, `unit` and the
-// samples', has one coordinate per dimension of `space`; another length aborts (a bug).
+// samples', has one coordinate per dimension of `space`; another length is a bug, thrown as
+// Error(kInternal).
 double PredictedCost(const evolve::SearchSpace& space, const std::vector<double>& unit,
                      const CostHistory& history, int neighbours = 3);
 
