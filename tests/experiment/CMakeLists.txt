@@ -1,4 +1,4 @@
 evogait_add_test(experiment_tests
   SOURCES dispatch_order_test.cpp experiment_config_test.cpp runner_test.cpp
-  LIBS evogait_local_evaluator)
+  LIBS evogait_local_evaluator SQLite::SQLite3)
 target_include_directories(experiment_tests PRIVATE ${EVOGAIT_SOURCE_DIR}/tests/store ${EVOGAIT_SOURCE_DIR}/tests/sim)

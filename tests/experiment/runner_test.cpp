@@ -4,6 +4,7 @@
 #include "evogait/sim/trial.h"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <cmath>
 #include <cstring>
@@ -278,6 +279,54 @@ TEST(Runner, RobustScoringRetestsElites) {
     EXPECT_NE(r.worker, kCachedWorker);
     EXPECT_FALSE(r.conditions_json.empty());
   }
+}
+
+// An experiment stored before the servo's response time became 2 ms by default carries no
+// response time in its configuration. Resumed after the upgrade, it goes on with the one-step
+// law it began with (migration 0010): the same run as one made with that law throughout, its
+// robust conditions at 1 ms included, where the two laws differ.
+TEST(Runner, AnExperimentStoredBeforeTheResponseTimeDefaultResumesOnItsLaw) {
+  TempDir dir;
+  auto c = Small("ga");
+  c.population_size = 4;
+  c.generations = 2;
+  c.robust.conditions = 2;
+  c.robust.ranges.time_steps_s = {0.001};
+  c.trial.servo.velocity_response_s = 0.0;
+  LocalEvaluator ev(Nao(), 2, "test");
+
+  auto reference = store::Store::Open(dir.File("reference.sqlite"));
+  const auto ref_id = Submit(*reference, c);
+  RunExperiment(*reference, ref_id, ev);
+
+  const auto path = dir.File("old.sqlite");
+  std::int64_t id = 0;
+  {
+    auto s = store::Store::Open(path);
+    id = Submit(*s, c);
+    RunStoppingAfter(*s, id, ev, {4});  // the first generation, as the program before ran it
+    ASSERT_EQ(All(*s, id).size(), 4u);
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "UPDATE experiments SET config = json_remove(config, "
+                         "'$.trial.servo.velocity_response_s'); PRAGMA user_version = 9;",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+
+  auto s = store::Store::Open(path);
+  EXPECT_EQ(StoredConfig(*s->GetExperiment(id)).trial.servo.velocity_response_s, 0.0);
+  RunExperiment(*s, id, ev);
+  EXPECT_TRUE(SameRun(All(*s, id), All(*reference, ref_id)));
+
+  // The same run on the default response time is another run: the test tells them apart.
+  auto c2 = c;
+  c2.trial.servo.velocity_response_s = 0.002;
+  const auto other = Submit(*reference, c2);
+  RunExperiment(*reference, other, ev);
+  EXPECT_FALSE(SameRun(All(*reference, other), All(*reference, ref_id)));
 }
 
 // A stored row that contradicts the replay fails the experiment instead of mixing two runs.
