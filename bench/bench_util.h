@@ -21,11 +21,12 @@ inline const sim::SimModel& Nao() {
   return *model;
 }
 
-// The text of a committed file, config/DIR/NAME.json; a missing file is an error, not an empty
-// text.
-inline std::string CommittedFile(const std::string& dir, const std::string& name,
-                                 std::string& path) {
-  path = std::string(EVOGAIT_CONFIG_DIR) + "/" + dir + "/" + name + ".json";
+// A committed file, config/DIR/NAME.json, and its text; a missing file is an error, not an
+// empty text.
+inline std::string CommittedPath(const std::string& dir, const std::string& name) {
+  return std::string(EVOGAIT_CONFIG_DIR) + "/" + dir + "/" + name + ".json";
+}
+inline std::string ReadCommitted(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw Error(ErrorCode::kNotFound, "cannot read " + path);
   std::stringstream ss;
@@ -35,16 +36,14 @@ inline std::string CommittedFile(const std::string& dir, const std::string& name
 
 // A committed genome, config/genomes/NAME.json.
 inline gait::Genome CommittedGenome(const std::string& name) {
-  std::string path;
-  const std::string text = CommittedFile("genomes", name, path);
-  return gait::GenomeFromJson(ParseJson(text, path));
+  const std::string path = CommittedPath("genomes", name);
+  return gait::GenomeFromJson(ParseJson(ReadCommitted(path), path));
 }
 
 // Committed trial options, config/physics/NAME.json (the physics stages of docs/simulator.md).
 inline sim::TrialOptions CommittedOptions(const std::string& name) {
-  std::string path;
-  const std::string text = CommittedFile("physics", name, path);
-  return sim::TrialOptionsFromJson(ParseJson(text, path));
+  const std::string path = CommittedPath("physics", name);
+  return sim::TrialOptionsFromJson(ParseJson(ReadCommitted(path), path));
 }
 
 // Places `world` and steps it through a trial's exact schedule (settle, then the CPG's blended

@@ -37,7 +37,7 @@ build_project
 bin="$EVOGAIT_BUILD/bin"
 out="$(mktemp -d /tmp/evogait-bench-XXXXXX)"
 export FASTRTPS_DEFAULT_PROFILES_FILE="$EVOGAIT_ROOT/config/dds/loopback.xml"
-if [ -n "${EVOGAIT_DDS_DOMAIN:-}" ]; then export EVOGAIT_DDS_DOMAIN; else lock_dds_domain; fi
+use_or_lock_dds_domain
 
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(date -u +%Y-%m-%d), commit $(git -C "$EVOGAIT_ROOT" rev-parse --short HEAD)$(git -C "$EVOGAIT_ROOT" diff --quiet || echo '+changes')"
 log "machine: $machine"

@@ -35,6 +35,13 @@ lock_dds_domain() {
   export EVOGAIT_DDS_DOMAIN=$((RANDOM % 100 + 1))  # every domain locked: take one at random
 }
 
+# The same for a run the user may point at a domain of their choice: EVOGAIT_DDS_DOMAIN if set
+# (bench.sh, demo.sh). Tests (test-web.sh, test-docker.sh) always lock one of their own, so that
+# they never join a farm the user's environment names.
+use_or_lock_dds_domain() {
+  if [ -n "${EVOGAIT_DDS_DOMAIN:-}" ]; then export EVOGAIT_DDS_DOMAIN; else lock_dds_domain; fi
+}
+
 ensure_packages() {
   local missing=()
   for p in "${EVOGAIT_PACKAGES[@]}"; do

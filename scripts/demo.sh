@@ -17,7 +17,7 @@ port="${EVOGAIT_PORT:-8080}"
 while (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; do port=$((port + 1)); done
 api="http://127.0.0.1:$port/api/v1"
 export FASTRTPS_DEFAULT_PROFILES_FILE="$EVOGAIT_ROOT/config/dds/loopback.xml"
-if [ -n "${EVOGAIT_DDS_DOMAIN:-}" ]; then export EVOGAIT_DDS_DOMAIN; else lock_dds_domain; fi
+use_or_lock_dds_domain
 
 pids=()
 cleanup() {
