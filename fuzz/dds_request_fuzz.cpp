@@ -1,7 +1,7 @@
 // Fuzzes an evaluation request as a simulator worker receives it from the DDS domain: the bytes
 // are the sample's CDR payload (encapsulation header included). The worker filter
 // (dds::RequestWorkerId) reads its worker id on the writer's side; the reader deserialises it
-// (dds::DeserializeSample) and the worker converts it (dds::InputsFromRequest) into trial
+// (dds::DeserializeSample) and the worker converts it (dds::JobFromRequest) into trial
 // options, genome and robust options. Where the generated deserialiser reads a request, the
 // filter must read the same worker id, or requests would reach the wrong worker.
 #include <cstddef>
@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                (filtered ? std::string(*filtered) : std::string("nothing")) +
                "\" where the request names worker \"" + request.worker_id() + "\"");
   try {
-    (void)dds::InputsFromRequest(request);
+    (void)dds::JobFromRequest(request);
   } catch (const Error&) {
   }
   return 0;

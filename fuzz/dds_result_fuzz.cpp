@@ -7,10 +7,8 @@
 #include <cstdint>
 
 #include "evogait/common/error.h"
-#include "evogait/common/json_fields.h"
 #include "evogait/dds/convert.h"
 #include "evogait/dds/sample.h"
-#include "evogait/sim/trial_json.h"
 #include "evogaitPubSubTypes.h"
 #include "fuzz_util.h"
 
@@ -20,17 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!dds::DeserializeSample<msg::EvaluationResultPubSubType>(data, size, result)) return 0;
   if (!result.ok()) (void)dds::ErrorFromResult(result);
   try {
-    (void)dds::ResultFromMsg(result);
-  } catch (const Error&) {
-  }
-  try {
-    if (!result.trajectory_json().empty())
-      (void)sim::TrajectoryFromJson(ParseJson(result.trajectory_json(), "trajectory"),
-                                    "trajectory");
-  } catch (const Error&) {
-  }
-  try {
-    if (!result.conditions_json().empty()) (void)ParseJson(result.conditions_json(), "conditions");
+    (void)dds::JobResultFromMsg(result);
   } catch (const Error&) {
   }
   return 0;

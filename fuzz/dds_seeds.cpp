@@ -39,13 +39,13 @@ gait::Genome Walking() {
   return g;
 }
 
-msg::EvaluationRequest Request(const std::string& worker) {
+msg::EvaluationRequest Request(const std::string& worker, sim::Job job = {}) {
   msg::EvaluationRequest r;
   r.request_id("gateway-4242-7");
   r.worker_id(worker);
   r.protocol_version(evogait::dds::kProtocolVersion);
-  r.genes(evogait::dds::ToMsg(Walking()));
-  r.trial_options_json(sim::ToJson(sim::TrialOptions{}).dump());
+  job.genome = Walking();
+  evogait::dds::FillRequest(job, r);
   return r;
 }
 
@@ -61,39 +61,46 @@ int main(int argc, char** argv) {
   using ResultType = msg::EvaluationResultPubSubType;
 
   Write<RequestType>(dir + "/dds_request_fuzz/gateway-request", Request("host-1234"));
-  auto robust = Request("a-worker-with-a-long-name-0123456789");
+  sim::Job robust_job;
+  robust_job.robust.conditions = 4;
+  auto robust = Request("a-worker-with-a-long-name-0123456789", robust_job);
   robust.request_id("evolution-3-g12-i4-a1");
   robust.experiment_id(3);
   robust.generation(12);
   robust.individual(4);
-  sim::RobustOptions options;
-  options.conditions = 4;
-  robust.robust_options_json(sim::ToJson(options).dump());
   Write<RequestType>(dir + "/dds_request_fuzz/robust-request", robust);
-  auto recorded = Request("w");
-  recorded.trial_options_json(R"({"duration_s": 2, "engine": "mujoco"})");
-  recorded.record(true);
+  sim::Job recorded_job;
+  recorded_job.options.duration_s = 2;
+  recorded_job.options.engine = sim::EngineKind::kMujoco;
+  recorded_job.record = true;
+  auto recorded = Request("w", recorded_job);
   Write<RequestType>(dir + "/dds_request_fuzz/recorded-request", recorded);
   auto old = Request("host-1234");
-  old.protocol_version(2);
-  old.trial_options_json("");
+  old.protocol_version(4);
   Write<RequestType>(dir + "/dds_request_fuzz/old-protocol-request", old);
 
   msg::EvaluationResult ok;
   ok.request_id("gateway-4242-7");
   ok.worker_id("host-1234");
   ok.ok(true);
-  sim::TrialResult r;
-  r.fitness = 0.25;
-  r.indicators.distance_m = 1.5;
+  sim::JobResult r;
+  r.result.fitness = 0.25;
+  r.result.indicators.distance_m = 1.5;
   evogait::dds::FillResult(r, ok);
   ok.wall_time_s(1.25);
   Write<ResultType>(dir + "/dds_result_fuzz/ok-result", ok);
   auto traced = ok;
-  traced.trajectory_json(
-      R"({"rate_hz": 50, "gait_start_s": 1, "joint_names": [], "frames": [{"t_s": 0, "position_m": [0, 0, 0.3],)"
-      R"( "orientation_wxyz": [1, 0, 0, 0], "joint_angles_rad": [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]}]})");
-  traced.conditions_json(R"([{"time_step_s": 0.002, "fitness": 0.1}])");
+  sim::Trajectory t;
+  t.rate_hz = 50;
+  t.gait_start_s = 1;
+  sim::TrajectoryFrame f{};
+  f.position_m[2] = 0.3;
+  f.orientation_wxyz[0] = 1;
+  t.frames = {f, f};
+  r.trajectory = t;
+  r.conditions = {sim::Condition{}};
+  r.condition_results = {r.result};
+  evogait::dds::FillResult(r, traced);
   Write<ResultType>(dir + "/dds_result_fuzz/recorded-result", traced);
   msg::EvaluationResult refused;
   refused.request_id("evolution-3-g12-i4-a1");

@@ -4,6 +4,7 @@
 Usage: update_reference.py --root REPO --bin BIN_DIR [--check]
 
 - options.md: `evogait-sim schema --markdown`, the options as the code declares them.
+- idl/evogait_options.idl: `evogait-sim schema --idl`, the same options as DDS types.
 
 - cli.md: the --help of every program in BIN_DIR, and of each of its subcommands. The programs
   run with a clean environment and their bare name as argv[0]; the directory above BIN_DIR is
@@ -351,8 +352,10 @@ def main():
     ref = os.path.join(a.root, "docs", "reference")
     options = subprocess.run([os.path.join(a.bin, "evogait-sim"), "schema", "--markdown"], check=True,
                              capture_output=True, text=True, env={"PATH": "/usr/bin:/bin"}).stdout
+    idl = subprocess.run([os.path.join(a.bin, "evogait-sim"), "schema", "--idl"], check=True,
+                         capture_output=True, text=True, env={"PATH": "/usr/bin:/bin"}).stdout
     pages = {"cli.md": cli_page(a.bin), "api.md": api_page(a.root), "schema.md": schema_page(a.root),
-             "options.md": options}
+             "options.md": options, "../../idl/evogait_options.idl": idl}
     if a.check:
         stale = []
         for name, text in pages.items():
@@ -361,7 +364,8 @@ def main():
             if current != text:
                 stale.append(name)
         for name in stale:
-            print("docs/reference/%s is stale: run %s" % (name, COMMAND), file=sys.stderr)
+            print("%s is stale: run %s" % (os.path.normpath(os.path.join("docs/reference", name)), COMMAND),
+                  file=sys.stderr)
         return 1 if stale else 0
     for name, text in pages.items():
         write(os.path.join(ref, name), text)

@@ -7,8 +7,9 @@
 //   (evaluate, validate and bench take --engine bullet|mujoco)
 //   evogait-sim export --genome FILE.json --format naoqi-python|json|csv [--duration S]
 //                      [--rate-hz R] [--output FILE]       (a gait for a real Nao)
-//   evogait-sim schema [--markdown]   the genes, indicators and options (GET /api/v1/schema), or
-//                                     the options reference in Markdown
+//   evogait-sim schema [--markdown | --idl]   the genes, indicators and options (GET
+//                                     /api/v1/schema), the options reference in Markdown, or the
+//                                     options' DDS IDL (idl/evogait_options.idl)
 // Exit codes (error.h): 0 done, 2 bad input (missing file, malformed JSON, bad value), 1 internal.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -22,12 +23,13 @@
 #include "evogait/service/cli.h"
 #include "evogait/common/json_fields.h"
 #include "evogait/export/naoqi_export.h"
+#include "evogait/experiment/crosscheck.h"
+#include "evogait/local_evaluator/local_evaluator.h"
 #include "evogait/experiment/experiment_config.h"
 #include "evogait/experiment/runner.h"
 #include "evogait/experiment/schema.h"
 #include "evogait/store/store.h"
 #include "evogait/gait/genome.h"
-#include "evogait/engines/crosscheck.h"
 #include "evogait/engines/robust.h"
 #include "evogait/engines/run_job.h"
 #include "evogait/engines/trial.h"
@@ -279,14 +281,15 @@ void AddCrosscheck(CLI::App& app, CrosscheckArgs& a) {
   a.cmd->add_option("--options", a.options, "trial options JSON file");
 }
 
-int RunCrosscheck(const sim::SimModel& model, const CrosscheckArgs& a) {
+int RunCrosscheck(const std::shared_ptr<const sim::SimModel>& model, const CrosscheckArgs& a) {
   const auto genome = LoadGenome(a.genome);
   sim::TrialOptions options = LoadOptions(a.options);
   if (a.cmd->count("--duration") > 0) options.duration_s = a.duration_s;
   if (a.seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
   options.seed = static_cast<std::uint64_t>(a.seed);
   sim::Validate(options);
-  std::cout << sim::ToJson(sim::Crosscheck(model, genome, options)).dump() << "\n";
+  evogait::experiment::LocalEvaluator evaluator(model, 2, "evogait-sim");
+  std::cout << sim::ToJson(evogait::experiment::Crosscheck(evaluator, genome, options)).dump() << "\n";
   return 0;
 }
 
@@ -294,15 +297,19 @@ int RunCrosscheck(const sim::SimModel& model, const CrosscheckArgs& a) {
 struct SchemaArgs {
   CLI::App* cmd = nullptr;
   bool markdown = false;
+  bool idl = false;
 };
 
 void AddSchema(CLI::App& app, SchemaArgs& a) {
   a.cmd = app.add_subcommand("schema", "print the genes, the indicators and the options' schemas as JSON");
   a.cmd->add_flag("--markdown", a.markdown, "print the options reference in Markdown instead");
+  a.cmd->add_flag("--idl", a.idl, "print the options as DDS IDL (idl/evogait_options.idl) instead")->excludes("--markdown");
 }
 
 int RunSchema(const SchemaArgs& a) {
-  std::cout << (a.markdown ? evogait::experiment::OptionsReference() : evogait::experiment::SchemaDocument().dump(2) + "\n");
+  std::cout << (a.markdown ? evogait::experiment::OptionsReference()
+                : a.idl    ? evogait::experiment::OptionsIdl()
+                           : evogait::experiment::SchemaDocument().dump(2) + "\n");
   return 0;
 }
 
@@ -333,7 +340,7 @@ int main(int argc, char** argv) {
     const auto model = sim::SimModel::LoadFile(model_path);
     if (*evaluate.cmd) return RunEvaluate(*model, evaluate);
     if (*validate.cmd) return RunValidate(*model, validate);
-    if (*crosscheck.cmd) return RunCrosscheck(*model, crosscheck);
+    if (*crosscheck.cmd) return RunCrosscheck(model, crosscheck);
     if (*export_args.cmd) return RunExport(*model, export_args);
     if (*bench.cmd) return RunBench(*model, bench);
   } catch (const Error& e) {

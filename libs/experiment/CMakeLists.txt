@@ -2,6 +2,8 @@
 # physics (libs/local_evaluator does).
 add_library(evogait_experiment
   src/dispatch_order.cpp
+  src/crosscheck.cpp
+  src/evaluator.cpp
   src/experiment_config.cpp
   src/schema.cpp
   src/runner.cpp

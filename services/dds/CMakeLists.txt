@@ -5,15 +5,20 @@ find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 set(idl "${EVOGAIT_SOURCE_DIR}/idl/evogait.idl")
+# The options' types, generated from the code's declarations (evogait-sim schema --idl) and
+# committed, so that other vendors' tools read the same file; Idl.OptionsAreCurrent checks it.
+set(options_idl "${EVOGAIT_SOURCE_DIR}/idl/evogait_options.idl")
 set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/generated")
-set(gen_sources "${gen_dir}/evogait.cxx" "${gen_dir}/evogaitPubSubTypes.cxx")
-set(gen_headers "${gen_dir}/evogait.h" "${gen_dir}/evogaitPubSubTypes.h")
+set(gen_sources "${gen_dir}/evogait.cxx" "${gen_dir}/evogaitPubSubTypes.cxx"
+                "${gen_dir}/evogait_options.cxx" "${gen_dir}/evogait_optionsPubSubTypes.cxx")
+set(gen_headers "${gen_dir}/evogait.h" "${gen_dir}/evogaitPubSubTypes.h"
+                "${gen_dir}/evogait_options.h" "${gen_dir}/evogait_optionsPubSubTypes.h")
 add_custom_command(
   OUTPUT ${gen_sources} ${gen_headers}
   COMMAND ${CMAKE_COMMAND} -E make_directory "${gen_dir}"
-  COMMAND ${FASTDDSGEN} -replace -d "${gen_dir}" "${idl}"
-  DEPENDS "${idl}"
-  COMMENT "fastddsgen idl/evogait.idl"
+  COMMAND ${FASTDDSGEN} -replace -d "${gen_dir}" "${idl}" "${options_idl}"
+  DEPENDS "${idl}" "${options_idl}"
+  COMMENT "fastddsgen idl/evogait.idl idl/evogait_options.idl"
   VERBATIM)
 
 # Generated code is compiled without our -Werror and included as a system header.
@@ -43,3 +48,14 @@ add_library(evogait_dds
 target_include_directories(evogait_dds PUBLIC include)
 target_link_libraries(evogait_dds PUBLIC evogait_msgs evogait_sim_core)
 evogait_target_defaults(evogait_dds)
+
+# Which trial runs on which worker: pure bookkeeping (no DDS, no clock), tested on its own.
+add_library(evogait_dispatcher src/dispatcher.cpp)
+target_include_directories(evogait_dispatcher PUBLIC include)
+evogait_target_defaults(evogait_dispatcher)
+
+# The simulator farm over DDS as an experiment::Evaluator: the one scheduler of every service
+# that sends trials to workers (the evolution service, the gateway).
+add_library(evogait_remote_farm src/remote_farm.cpp)
+target_link_libraries(evogait_remote_farm PUBLIC evogait_dds evogait_dispatcher evogait_experiment)
+evogait_target_defaults(evogait_remote_farm)

@@ -1,7 +1,3 @@
-add_library(evogait_dispatcher dispatcher.cpp)
-target_include_directories(evogait_dispatcher PUBLIC .)
-evogait_target_defaults(evogait_dispatcher)
-
 add_executable(evogait-evolution evolution_main.cpp evolution_app.cpp)
-target_link_libraries(evogait-evolution PRIVATE evogait_dispatcher evogait_dds evogait_experiment evogait_service)
+target_link_libraries(evogait-evolution PRIVATE evogait_remote_farm evogait_service)
 evogait_target_defaults(evogait-evolution)

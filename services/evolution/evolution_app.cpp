@@ -13,20 +13,12 @@
 #include "evogait/common/error.h"
 #include "evogait/dds/convert.h"
 #include "evogait/dds/participant.h"
+#include "evogait/dds/remote_farm.h"
 #include "evogait/experiment/runner.h"
 #include "evogaitPubSubTypes.h"
 
 namespace evogait::evolution {
 namespace {
-
-struct Arrival {
-  TaskKey task;
-  experiment::EvaluationOutcome outcome;
-  std::optional<Error> refusal;  // the worker's error when it refused or failed the trial
-};
-
-// Thrown inside an experiment's thread when the service stops or the experiment is cancelled.
-struct Stopped {};
 
 msg::ExperimentStatus ToMsg(store::ExperimentStatus s) {
   switch (s) {
@@ -48,88 +40,22 @@ msg::ExperimentStatus ToMsg(store::ExperimentStatus s) {
 
 struct EvolutionApp::Dds {
   dds::Participant participant{"evogait-evolution"};
-  dds::Writer<msg::EvaluationRequest, msg::EvaluationRequestPubSubType> requests{
-      participant, dds::topics::kEvaluationRequest, dds::QosClass::kReliable};
   dds::Writer<msg::ExperimentProgress, msg::ExperimentProgressPubSubType> progress{
       participant, dds::topics::kExperimentProgress, dds::QosClass::kState};
-  std::unique_ptr<dds::Reader<msg::EvaluationResult, msg::EvaluationResultPubSubType>> results;
-  std::unique_ptr<dds::Reader<msg::WorkerStatus, msg::WorkerStatusPubSubType>> status;
+  dds::RemoteFarm farm;
   std::unique_ptr<dds::Reader<msg::ExperimentCommand, msg::ExperimentCommandPubSubType>> commands;
+  explicit Dds(const dds::DispatcherOptions& o) : farm(participant, o) {}
 };
 
-// One experiment in progress: its thread, and the results that arrived for it.
+// One experiment in progress: its thread and its state.
 struct EvolutionApp::Run_ {
   std::int64_t id = 0;
   std::thread thread;
-  std::mutex mutex;
-  std::condition_variable cv;
-  std::deque<Arrival> inbox;
   std::atomic<bool> cancelled{false};
   std::atomic<bool> lease_lost{false};  // another service holds it now: stop without a word
   std::atomic<bool> finished{false};
   std::atomic<bool> errored{false};  // ended with an error (not a stop, a cancel or the end)
   double lease_renewed = 0;  // Now() of the last successful renewal (main loop only)
-};
-
-// Sends an experiment's trials through the shared dispatcher and hands back each result on the
-// experiment's own thread (so its database connection is used by one thread only).
-class EvolutionApp::RemoteEvaluator : public experiment::Evaluator {
- public:
-  RemoteEvaluator(EvolutionApp& app, std::shared_ptr<Run_> run) : app_(app), run_(std::move(run)) {}
-  void Evaluate(const std::vector<experiment::EvaluationJob>& jobs,
-                const std::function<void(std::size_t, const experiment::EvaluationOutcome&)>&
-                    on_done) override {
-    std::map<TaskKey, std::size_t> index;
-    {
-      std::lock_guard<std::mutex> lock(app_.mutex_);
-      for (std::size_t i = 0; i < jobs.size(); ++i) {
-        const TaskKey k{run_->id, jobs[i].generation, jobs[i].individual};
-        index[k] = i;
-        app_.jobs_[k] = jobs[i];
-        app_.dispatcher_.Enqueue(k);
-      }
-    }
-    app_.wake_.notify_all();
-    auto drop = [&] {
-      std::lock_guard<std::mutex> lock(app_.mutex_);
-      app_.dispatcher_.DropExperiment(run_->id);
-      for (const auto& [k, i] : index) app_.jobs_.erase(k);
-    };
-    try {
-      std::size_t done = 0;
-      while (done < jobs.size()) {
-        Arrival a;
-        {
-          std::unique_lock<std::mutex> lock(run_->mutex);
-          run_->cv.wait_for(lock, std::chrono::milliseconds(200),
-                            [&] { return !run_->inbox.empty(); });
-          if (run_->inbox.empty()) {
-            if (app_.stop_ || run_->cancelled || run_->lease_lost) throw Stopped{};
-            continue;
-          }
-          a = std::move(run_->inbox.front());
-          run_->inbox.pop_front();
-        }
-        auto it = index.find(a.task);
-        if (it == index.end()) continue;  // a result from an earlier, abandoned batch
-        if (a.refusal) throw *a.refusal;
-        {
-          std::lock_guard<std::mutex> lock(app_.mutex_);
-          app_.jobs_.erase(a.task);
-        }
-        on_done(it->second, a.outcome);
-        ++done;
-      }
-    } catch (...) {
-      drop();
-      throw;
-    }
-    drop();
-  }
-
- private:
-  EvolutionApp& app_;
-  std::shared_ptr<Run_> run_;
 };
 
 double EvolutionApp::Now() {
@@ -147,31 +73,12 @@ std::string DefaultOwner() {
 }
 }  // namespace
 
-EvolutionApp::EvolutionApp(EvolutionConfig config)
-    : config_(std::move(config)), dispatcher_(config_.dispatcher) {
+EvolutionApp::EvolutionApp(EvolutionConfig config) : config_(std::move(config)) {
   if (!(config_.lease_s >= 1 && config_.lease_s <= 3600))
     ThrowInvalid("lease: must be in [1, 3600] s");
   if (config_.owner.empty()) config_.owner = DefaultOwner();
   scan_store_ = store::Store::Open(config_.db_path);  // creates and migrates before anything else
-  dds_ = std::make_unique<Dds>();
-  dds_->results =
-      std::make_unique<dds::Reader<msg::EvaluationResult, msg::EvaluationResultPubSubType>>(
-          dds_->participant, dds::topics::kEvaluationResult, dds::QosClass::kReliable,
-          [this](const msg::EvaluationResult& r, const eprosima::fastdds::dds::SampleInfo&) {
-            OnResult(&r);
-          });
-  dds_->status = std::make_unique<dds::Reader<msg::WorkerStatus, msg::WorkerStatusPubSubType>>(
-      dds_->participant, dds::topics::kWorkerStatus, dds::QosClass::kState,
-      [this](const msg::WorkerStatus& s, const eprosima::fastdds::dds::SampleInfo&) {
-        if (s.protocol_version() != dds::kProtocolVersion) return;
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          if (dispatcher_.WorkerSeen(s.worker_id(), s.capacity(), Now(), s.busy()))
-            spdlog::info("worker {} joined, capacity {} ({} live)", s.worker_id(), s.capacity(),
-                         dispatcher_.live_workers());
-        }
-        wake_.notify_all();
-      });
+  dds_ = std::make_unique<Dds>(config_.dispatcher);
   dds_->commands =
       std::make_unique<dds::Reader<msg::ExperimentCommand, msg::ExperimentCommandPubSubType>>(
           dds_->participant, dds::topics::kExperimentCommand, dds::QosClass::kCommand,
@@ -194,48 +101,11 @@ EvolutionApp::~EvolutionApp() {
   }
   for (auto& [id, r] : runs)
     if (r->thread.joinable()) r->thread.join();
-  dds_->results.reset();
-  dds_->status.reset();
   dds_->commands.reset();
 }
 
 void EvolutionApp::Stop() {
   stop_ = true;
-  wake_.notify_all();
-}
-
-void EvolutionApp::OnResult(const void* p) {
-  const auto& r = *static_cast<const msg::EvaluationResult*>(p);
-  std::shared_ptr<Run_> run;
-  Arrival a;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const auto task = dispatcher_.Complete(r.request_id());
-    if (!task) return;  // unknown, late or duplicate
-    dispatcher_.TrialTime(r.wall_time_s());
-    auto it = runs_.find(task->experiment_id);
-    if (it == runs_.end()) return;
-    run = it->second;
-    a.task = *task;
-  }
-  if (!r.ok()) {
-    a.refusal = dds::ErrorFromResult(r);
-  } else {
-    try {
-      a.outcome.result = dds::ResultFromMsg(r);
-    } catch (const Error& e) {
-      a.refusal = e;
-    }
-  }
-  a.outcome.wall_time_s = r.wall_time_s();
-  a.outcome.worker = r.worker_id();
-  a.outcome.conditions_json = r.conditions_json();
-  a.outcome.trajectory_json = r.trajectory_json();
-  {
-    std::lock_guard<std::mutex> lock(run->mutex);
-    run->inbox.push_back(std::move(a));
-  }
-  run->cv.notify_one();
   wake_.notify_all();
 }
 
@@ -246,7 +116,10 @@ void EvolutionApp::StartExperiment(std::int64_t id) {
   run->thread = std::thread([this, run] {
     try {
       auto store = store::Store::Open(config_.db_path);
-      RemoteEvaluator evaluator(*this, run);
+      // The experiment's trials through the shared scheduler, waiting for workers while none is
+      // live; results are handed back on this thread, so its connection has one user.
+      dds::RemoteEvaluator evaluator(
+          dds_->farm, dds::CallLimits{0.0, false, [this, run] { return stop_ || run->cancelled || run->lease_lost; }});
       experiment::RunHooks hooks;
       double last_check = 0, last_publish = 0;
       hooks.should_stop = [&] {
@@ -278,7 +151,7 @@ void EvolutionApp::StartExperiment(std::int64_t id) {
       experiment::RunOutcome outcome;
       try {
         outcome = experiment::RunExperiment(*store, run->id, evaluator, hooks);
-      } catch (const Stopped&) {
+      } catch (const dds::EvaluationStopped&) {
         outcome = experiment::RunOutcome::kStopped;
       }
       const auto row = store->GetExperiment(run->id);
@@ -402,36 +275,6 @@ void EvolutionApp::RenewLeases() {
         r->lease_lost = true;
       }
     }
-    r->cv.notify_all();
-  }
-}
-
-void EvolutionApp::Dispatch() {
-  std::vector<std::pair<Assignment, experiment::EvaluationJob>> send;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const double now = Now();
-    for (const auto& w : dispatcher_.ExpireWorkers(now))
-      spdlog::warn("worker {} is silent; its trials go to other workers", w);
-    for (const auto& a : dispatcher_.Assign(now)) {
-      auto j = jobs_.find(a.task);
-      if (j != jobs_.end()) send.emplace_back(a, j->second);
-    }
-  }
-  for (const auto& [a, job] : send) {
-    msg::EvaluationRequest r;
-    r.request_id(a.request_id);
-    r.worker_id(a.worker_id);
-    r.protocol_version(dds::kProtocolVersion);
-    r.experiment_id(a.task.experiment_id);
-    r.generation(a.task.generation);
-    r.individual(a.task.individual);
-    r.genes(dds::ToMsg(job.genome));
-    r.trial_options_json(sim::ToJson(job.options).dump());
-    r.record(job.record);
-    if (job.robust.conditions > 0 && !job.record)
-      r.robust_options_json(sim::ToJson(job.robust).dump());
-    if (!dds_->requests.Write(r)) spdlog::warn("could not send request {}", a.request_id);
   }
 }
 
@@ -450,7 +293,6 @@ void EvolutionApp::Run() {
       last_scan = now;
       ScanDatabase();
     }
-    Dispatch();
     std::unique_lock<std::mutex> lock(mutex_);
     wake_.wait_for(lock, std::chrono::milliseconds(50));
   }

@@ -1,7 +1,7 @@
 // The evolution service: owns the experiment lifecycle. It picks up every queued or unfinished
 // experiment from the database, runs its optimiser (one thread per experiment, the shared
-// experiment runner), dispatches its trials to the live simulator workers over DDS keeping
-// each one full, and writes every result to SQLite the moment it arrives.
+// experiment runner), sends its trials to the live simulator workers through the shared
+// scheduler (dds/remote_farm.h), and writes every result to SQLite the moment it arrives.
 //
 // Two or more services may share one database: each runs only the experiments whose lease it
 // holds (store.h AcquireLease), renews its leases every lease_s / 3, and gives them up when it
@@ -25,8 +25,7 @@
 #include <string>
 #include <thread>
 
-#include "dispatcher.h"
-#include "evogait/experiment/evaluator.h"
+#include "evogait/dds/dispatcher.h"
 #include "evogait/store/store.h"
 
 namespace evogait::evolution {
@@ -36,7 +35,7 @@ struct EvolutionConfig {
   double poll_period_s = 1.0;  // how often the database is scanned for new or cancelled experiments
   double lease_s = 15.0;       // how long a lease lasts unrenewed: the takeover time after a kill
   std::string owner;           // this service in the leases; empty: host:pid:random
-  DispatcherOptions dispatcher;
+  dds::DispatcherOptions dispatcher;
 };
 
 class EvolutionApp {
@@ -49,22 +48,16 @@ class EvolutionApp {
  private:
   struct Dds;
   struct Run_;
-  class RemoteEvaluator;
-  friend class RemoteEvaluator;
 
   void StartExperiment(std::int64_t id);
   void ScanDatabase();
   void RenewLeases();
-  void Dispatch();
-  void OnResult(const void* result);  // msg::EvaluationResult
   static double Now();
 
   EvolutionConfig config_;
   std::unique_ptr<store::Store> scan_store_;  // the main loop's connection (scans only)
   std::unique_ptr<Dds> dds_;
-  std::mutex mutex_;  // guards dispatcher_, jobs_, runs_
-  Dispatcher dispatcher_;
-  std::map<TaskKey, experiment::EvaluationJob> jobs_;
+  std::mutex mutex_;  // guards runs_ and retry_after_
   std::map<std::int64_t, std::shared_ptr<Run_>> runs_;
   static constexpr double kRetryAfterErrorS = 10;
   std::map<std::int64_t, double> retry_after_;  // experiment -> Now() before which it is not restarted

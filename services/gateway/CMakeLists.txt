@@ -32,16 +32,15 @@ target_link_libraries(evogait_gateway
 evogait_target_defaults(evogait_gateway)
 
 # In-process evaluation (single-host use and tests): the one gateway target with physics.
-add_library(evogait_gateway_local local/local_farm.cpp)
-target_include_directories(evogait_gateway_local PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/local)
-target_link_libraries(evogait_gateway_local PUBLIC evogait_gateway evogait_engines)
-evogait_target_defaults(evogait_gateway_local)
+add_library(evogait_gateway_local INTERFACE)
+target_include_directories(evogait_gateway_local INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/local)
+target_link_libraries(evogait_gateway_local INTERFACE evogait_gateway evogait_local_evaluator)
 
 # The executable: the HTTP layer wired to the DDS farm; with -DEVOGAIT_GATEWAY_LOCAL=ON also
 # --local-threads, which runs POST /evaluations in the gateway's own process.
 option(EVOGAIT_GATEWAY_LOCAL "Build evogait-gateway with in-process evaluation (--local-threads)" OFF)
 add_executable(evogait-gateway gateway_main.cpp dds_farm.cpp)
-target_link_libraries(evogait-gateway PRIVATE evogait_gateway evogait_dds evogait_service)
+target_link_libraries(evogait-gateway PRIVATE evogait_gateway evogait_remote_farm evogait_service)
 if(EVOGAIT_GATEWAY_LOCAL)
   target_link_libraries(evogait-gateway PRIVATE evogait_gateway_local)
   target_compile_definitions(evogait-gateway PRIVATE EVOGAIT_GATEWAY_LOCAL=1)

@@ -20,6 +20,7 @@
 
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
+#include "evogait/experiment/crosscheck.h"
 #include "evogait/experiment/experiment_config.h"
 #include "evogait/experiment/runner.h"
 #include "evogait/sim/agreement.h"
@@ -543,13 +544,13 @@ struct Gateway::Impl {
 
     // The farm's errors (and a worker's refusal, with its own code) map through HttpStatus().
     const OnDemandSlot slot(*this);
-    const FarmEvaluation out = farm.Evaluate(genome, trial, record, options.evaluation_timeout_s);
+    const experiment::EvaluationOutcome out = experiment::EvaluateOne(farm.evaluator(), sim::Job{genome, trial, {}, record});
     json j = {{"indicators", sim::ToJson(out.result)},
               {"engine", sim::ToString(trial.engine)},
               {"fitness", out.result.fitness},
               {"worker", out.worker},
               {"wall_time_s", out.wall_time_s}};
-    if (out.trajectory) j["trajectory"] = *out.trajectory;
+    if (out.trajectory) j["trajectory"] = sim::ToJson(*out.trajectory);
     SendJson(res, 200, j);
   }
 
@@ -598,17 +599,10 @@ struct Gateway::Impl {
       genome = gait::FromVector(row->genes);
       trial = StoredTrialOptions(*s, *row);
     }
-    FarmEvaluation runs[2];
-    sim::Trajectory paths[2];
     const OnDemandSlot slot(*this);
-    for (int k = 0; k < 2; ++k) {
-      trial.engine = k == 0 ? sim::EngineKind::kBullet : sim::EngineKind::kMujoco;
-      runs[k] = farm.Evaluate(genome, trial, true, options.evaluation_timeout_s);
-      if (!runs[k].trajectory) throw Error(ErrorCode::kInternal, "crosscheck: the worker returned no trajectory");
-      paths[k] = sim::TrajectoryFromJson(*runs[k].trajectory, "trajectory");
-    }
+    const sim::CrosscheckResult c = experiment::Crosscheck(farm.evaluator(), genome, trial);
     auto s = pool.Acquire();
-    s->InsertCrosscheck(experiment::MakeCrosscheckRow(id, runs[0].result, paths[0], runs[1].result, paths[1]));
+    s->InsertCrosscheck(experiment::CrosscheckRowOf(id, c));
     const auto stored = s->Crosschecks(id);
     const std::string location = "/api/v1/evaluations/" + std::to_string(id);
     res.set_header("Location", location);
@@ -644,11 +638,11 @@ struct Gateway::Impl {
       stored = experiment::EvaluationToJson(*row)["indicators"];
     }
     const OnDemandSlot slot(*this);
-    const FarmEvaluation run = farm.Evaluate(genome, trial, true, options.evaluation_timeout_s);
+    const experiment::EvaluationOutcome run = experiment::EvaluateOne(farm.evaluator(), sim::Job{genome, trial, {}, true});
     if (!run.trajectory) throw Error(ErrorCode::kInternal, "trajectory: the worker returned no trajectory");
     // The worker's recording, with the targets the trial commanded (start noise and the
-    // control ticks' hold included), checked as the type reads it.
-    const json traj = sim::ToJson(sim::TrajectoryFromJson(*run.trajectory, "trajectory"));
+    // control ticks' hold included).
+    const json traj = sim::ToJson(*run.trajectory);
     const json indicators = sim::ToJson(run.result);
     json body = {{"evaluation_id", id},
                  {"engine", sim::ToString(trial.engine)},
@@ -714,7 +708,7 @@ struct Gateway::Impl {
     const QueryParams q(req, {});
     json items = json::array();
     long long capacity = 0;
-    for (const auto& w : farm.Workers()) {
+    for (const auto& w : farm.evaluator().Workers()) {
       items.push_back(WorkerToJson(w));
       capacity += w.capacity;
     }
@@ -740,7 +734,7 @@ struct Gateway::Impl {
     const QueryParams q(req, {});
     std::vector<WorkerInfo> workers;
     try {
-      workers = farm.Workers();
+      workers = farm.evaluator().Workers();
     } catch (const std::exception&) {
       // Reported as no workers.
     }

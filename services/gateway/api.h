@@ -32,7 +32,6 @@ struct GatewayOptions {
   // How long a request waits for another writer's lock on the database (the evolution service
   // commits each evaluation on its own) before it answers 503 with Retry-After.
   double db_busy_timeout_s = 5;
-  double evaluation_timeout_s = 120;  // POST /evaluations: how long the farm may take
   // Simulations run on demand at once (POST /evaluations, crosschecks, GET .../trajectory of an
   // evaluation not yet replayed); one more is refused with 429 and Retry-After.
   int max_on_demand_simulations = 8;

@@ -1,9 +1,9 @@
-// The simulator farm over DDS: live workers from their status heartbeats, one-off evaluations
-// sent to the least loaded live worker, and experiment commands to the evolution service.
+// The simulator farm over DDS: the gateway's on-demand trials through the shared scheduler
+// (dds/remote_farm.h), failing at once when no worker is live, and experiment commands to the
+// evolution service.
 #pragma once
 
 #include <memory>
-#include <string>
 
 #include "farm.h"
 
@@ -11,11 +11,10 @@ namespace evogait::gateway {
 
 class DdsFarm : public Farm {
  public:
-  explicit DdsFarm(double worker_timeout_s = 3.0);
+  // timeout_s: how long one on-demand call may take (the gateway's --evaluation-timeout).
+  explicit DdsFarm(double timeout_s, double worker_timeout_s = 3.0);
   ~DdsFarm() override;
-  std::vector<WorkerInfo> Workers() override;
-  FarmEvaluation Evaluate(const gait::Genome& genome, const sim::TrialOptions& options, bool record,
-                          double timeout_s) override;
+  experiment::Evaluator& evaluator() override;
   void NotifySubmitted(std::int64_t experiment_id) override;
   void NotifyCancelled(std::int64_t experiment_id) override;
 

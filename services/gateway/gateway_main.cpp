@@ -81,7 +81,8 @@ int main(int argc, char** argv) {
   cli.add_option("--threads", options.threads, "HTTP server threads (each open connection being read holds one)")
       ->check(CLI::Range(1, 4096))
       ->capture_default_str();
-  cli.add_option("--evaluation-timeout", options.evaluation_timeout_s, "seconds POST /evaluations waits")
+  double evaluation_timeout_s = 120;  // how long an on-demand trial may take on the farm
+  cli.add_option("--evaluation-timeout", evaluation_timeout_s, "seconds POST /evaluations waits")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
   cli.add_option("--max-on-demand", options.max_on_demand_simulations,
@@ -111,7 +112,7 @@ int main(int argc, char** argv) {
       farm = std::make_unique<evogait::gateway::LocalFarm>(
           evogait::sim::SimModel::LoadFile(options.model_path), local_threads, "gateway-local");
 #endif
-    if (!farm) farm = std::make_unique<evogait::gateway::DdsFarm>();
+    if (!farm) farm = std::make_unique<evogait::gateway::DdsFarm>(evaluation_timeout_s);
     (void)local_threads;
     return std::make_unique<GatewayApp>(options, std::move(farm));
   });

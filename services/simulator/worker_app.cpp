@@ -107,11 +107,7 @@ void WorkerApp::RunRequest(const void* p) {
   out.worker_id(config_.worker_id);
   const double start = NowS();
   try {
-    const auto [options, genome, robust] = dds::InputsFromRequest(req);
-    const sim::JobResult r = engines::RunJob(*model_, sim::Job{genome, options, robust, req.record()});
-    dds::FillResult(r.result, out);
-    if (r.trajectory) out.trajectory_json(sim::ToJson(*r.trajectory).dump());
-    if (!r.conditions.empty()) out.conditions_json(sim::ConditionsJson(r.conditions, r.condition_results).dump());
+    dds::FillResult(engines::RunJob(*model_, dds::JobFromRequest(req)), out);
     out.ok(true);
     out.error_code(msg::ERROR_NONE);
   } catch (const Error& e) {

@@ -1,3 +1,4 @@
+#include "evogait/common/fields_idl.h"
 #include "evogait/common/fields_json.h"
 
 #include <gtest/gtest.h>
@@ -216,6 +217,50 @@ TEST(Fields, NamesAndValuesOfChoices) {
   EXPECT_EQ(fields::ValueOf(demo::kShapes, "round", "p"), demo::Shape::kRound);
   EXPECT_THROW(fields::ValueOf(demo::kShapes, "Round", "p"), Error);
   EXPECT_EQ(fields::ListNames(demo::kShapes), "\"round\" or \"square\"");
+}
+
+// The DDS form of a declaration: one IDL member per field, in declaration order, nested
+// structs first and named after their parent and key, with the bounds in the comments.
+struct IdlInner {
+  double gain_per_s = 1;
+  std::vector<int> steps = {1};
+};
+struct IdlOuter {
+  std::string name = "x";
+  bool on = true;
+  std::uint64_t seed = 0;
+  demo::Shape shape = demo::Shape::kSquare;
+  IdlInner inner_loop;
+};
+template <class V>
+void Fields(V& v, IdlInner& o) {
+  v.Number("gain_per_s", o.gain_per_s, fields::Above(0), "Gain.");
+  v.IntegerList("steps", o.steps, fields::List{fields::Between(1, 9)}, "Steps.");
+}
+template <class V>
+void Fields(V& v, IdlOuter& o) {
+  v.Text("name", o.name, fields::Between(1, 8), "Name.");
+  v.Bool("on", o.on, "On.");
+  if (v.Only(o.on, "seed", "on is true")) v.Unsigned("seed", o.seed, "Seed.");
+  v.Enum("shape", o.shape, demo::kShapes, "Shape.");
+  v.Object("inner_loop", o.inner_loop, "Inner.");
+}
+
+TEST(Fields, GivesTheIdlOfADeclaration) {
+  const std::string idl = fields::Idl(IdlOuter{}, "Outer");
+  const std::string expected =
+      "  struct OuterInnerLoop {\n"
+      "    double gain_per_s;  // Gain. Allowed: > 0.\n"
+      "    sequence<long long> steps;  // Steps. Allowed: [1, 9].\n"
+      "  };\n\n"
+      "  struct Outer {\n"
+      "    string name;  // Name.\n"
+      "    boolean on;  // On.\n"
+      "    unsigned long long seed;  // Seed. Read only when on is true.\n"
+      "    string shape;  // Shape. Allowed: \"round\" or \"square\".\n"
+      "    OuterInnerLoop inner_loop;  // Inner.\n"
+      "  };\n\n";
+  EXPECT_EQ(idl, expected);
 }
 
 }  // namespace

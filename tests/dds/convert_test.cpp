@@ -11,6 +11,7 @@
 
 #include "evogait/dds/participant.h"
 #include "evogait/sim/indicator_table.h"
+#include "evogait/sim/trial_json.h"
 
 namespace ed = evogait::dds;
 namespace msg = evogait::msg;
@@ -27,13 +28,15 @@ msg::EvaluationRequest Request() {
   r.request_id("gateway-1-1");
   r.worker_id("w");
   r.protocol_version(ed::kProtocolVersion);
-  r.genes(ed::ToMsg(g));
+  evogait::sim::Job job;
+  job.genome = g;
+  ed::FillRequest(job, r);
   return r;
 }
 
 ErrorCode CodeOf(const msg::EvaluationRequest& r) {
   try {
-    ed::InputsFromRequest(r);
+    ed::JobFromRequest(r);
   } catch (const Error& e) {
     return e.code();
   }
@@ -45,9 +48,9 @@ msg::EvaluationResult Result() {
   msg::EvaluationResult m;
   m.request_id("gateway-1-1");
   m.ok(true);
-  evogait::sim::TrialResult r;
-  r.physics_steps = 5500;
-  r.indicators.fell = true;
+  evogait::sim::JobResult r;
+  r.result.physics_steps = 5500;
+  r.result.indicators.fell = true;
   ed::FillResult(r, m);
   return m;
 }
@@ -62,38 +65,125 @@ msg::EvaluationResult ResultWith(const std::string& name, double value) {
 
 }  // namespace
 
-// A request reads as its trial options (empty JSON: the defaults), genome and robust options.
-TEST(Convert, ARequestGivesTheWorkersInputs) {
-  auto r = Request();
-  auto in = ed::InputsFromRequest(r);
-  EXPECT_EQ(in.genome.frequency_hz, 0.8);
-  EXPECT_EQ(in.options.duration_s, evogait::sim::TrialOptions{}.duration_s);
-  EXPECT_EQ(in.robust.conditions, 0);
-  r.trial_options_json(R"({"duration_s": 3, "engine": "mujoco"})");
-  r.robust_options_json(R"({"conditions": 4})");
-  in = ed::InputsFromRequest(r);
-  EXPECT_EQ(in.options.duration_s, 3.0);
-  EXPECT_EQ(in.options.engine, evogait::sim::EngineKind::kMujoco);
-  EXPECT_EQ(in.robust.conditions, 4);
+// A request reads back as the job it was filled from: every option, typed, field for field.
+TEST(Convert, ARequestGivesTheJobItWasFilledFrom) {
+  evogait::sim::Job job;
+  job.genome.frequency_hz = 0.9;
+  job.options.duration_s = 3;
+  job.options.engine = evogait::sim::EngineKind::kMujoco;
+  job.options.seed = 0xfedcba9876543210ULL;
+  job.options.physics.body_mass_scale = {1.1, 0.9};
+  job.options.servo.transport_delay_s = 0.01;
+  job.options.fitness.preset = evogait::sim::FitnessPreset::kUpright;
+  job.robust.conditions = 4;
+  job.robust.aggregate = evogait::sim::Aggregate::kMeanMinusKStd;
+  job.robust.ranges.solver_iterations = {7, 30};
+  job.robust.ranges.engines = {evogait::sim::EngineKind::kMujoco, evogait::sim::EngineKind::kBullet};
+  msg::EvaluationRequest r = Request();
+  ed::FillRequest(job, r);
+  EXPECT_EQ(r.options().engine(), "mujoco");  // on the wire by name
+  EXPECT_EQ(r.options().servo().transport_delay_s(), 0.01);
+  const auto back = ed::JobFromRequest(r);
+  EXPECT_EQ(back.genome.frequency_hz, 0.9);
+  EXPECT_EQ(evogait::sim::ToJson(back.options), evogait::sim::ToJson(job.options));
+  EXPECT_EQ(evogait::sim::ToJson(back.robust), evogait::sim::ToJson(job.robust));
+  EXPECT_FALSE(back.record);
+  // A recorded job is one nominal trial: its robust options do not travel.
+  job.record = true;
+  ed::FillRequest(job, r);
+  EXPECT_EQ(r.robust().conditions(), 0);
+  EXPECT_TRUE(ed::JobFromRequest(r).record);
 }
 
-// Another protocol version, malformed JSON, bad options and a bad genome are refused with the
-// codes the worker's error result carries.
+// Another protocol version, an unknown enumeration name, a value out of its bounds and a bad
+// genome are refused with the codes the worker's error result carries, naming the field.
 TEST(Convert, ABadRequestIsRefusedWithItsCode) {
   auto r = Request();
   r.protocol_version(ed::kProtocolVersion - 1);
   EXPECT_EQ(CodeOf(r), ErrorCode::kUnsupportedVersion);
   r = Request();
-  r.trial_options_json("{\"duration_s\": ");
+  r.options().engine("ode");
+  EXPECT_EQ(CodeOf(r), ErrorCode::kInvalidArgument);
+  try {
+    ed::JobFromRequest(r);
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("trial.engine"), std::string::npos) << e.what();
+  }
+  r = Request();
+  r.options().physics().solver_iterations(1LL << 40);  // beyond an int: refused before narrowing
   EXPECT_EQ(CodeOf(r), ErrorCode::kInvalidArgument);
   r = Request();
-  r.robust_options_json(R"({"conditions": 1000})");
+  r.options().duration_s(-1);
   EXPECT_EQ(CodeOf(r), ErrorCode::kInvalidArgument);
+  r = Request();
+  r.robust().conditions(1000);
+  EXPECT_EQ(CodeOf(r), ErrorCode::kInvalidArgument);
+  r = Request();
+  r.robust().ranges().engines({"bullet", "havok"});
+  try {
+    ed::JobFromRequest(r);
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("robust.ranges.engines[1]"), std::string::npos) << e.what();
+  }
+  r = Request();
+  msg::EvaluationRequest blank;  // every member zero or empty: no engine named
+  blank.protocol_version(ed::kProtocolVersion);
+  blank.genes(r.genes());
+  EXPECT_EQ(CodeOf(blank), ErrorCode::kInvalidArgument);
   r = Request();
   auto genes = r.genes();
   genes.swing_amplitude(1e9);
   r.genes(genes);
   EXPECT_EQ(CodeOf(r), ErrorCode::kInvalidArgument);
+}
+
+// A result carries the trajectory and every condition's outcome, typed, and reads back to them.
+TEST(Convert, AResultCarriesTheTrajectoryAndTheConditions) {
+  evogait::sim::JobResult r;
+  r.result.fitness = 0.5;
+  evogait::sim::Trajectory t;
+  t.rate_hz = 50;
+  t.gait_start_s = 1;
+  evogait::sim::TrajectoryFrame f{};
+  f.t_s = 0.02;
+  f.position_m[2] = 0.31;
+  f.orientation_wxyz[0] = 1;
+  f.joint_angles_rad[3] = 0.25;
+  f.target_rad[11] = -0.125;
+  t.frames = {f, f};
+  r.trajectory = t;
+  evogait::sim::Condition c;
+  c.engine = evogait::sim::EngineKind::kMujoco;
+  c.solver_iterations = 30;
+  c.body_mass_scale = {1.05, 0.95};
+  evogait::sim::Condition own;  // the trial's own engine
+  r.conditions = {c, own};
+  evogait::sim::TrialResult cr;
+  cr.fitness = 0.25;
+  r.condition_results = {cr, r.result};
+  msg::EvaluationResult m;
+  m.request_id("x");
+  ed::FillResult(r, m);
+  const auto back = ed::JobResultFromMsg(m);
+  ASSERT_TRUE(back.trajectory);
+  EXPECT_EQ(evogait::sim::ToJson(*back.trajectory), evogait::sim::ToJson(t));
+  ASSERT_EQ(back.conditions.size(), 2u);
+  EXPECT_EQ(evogait::sim::ToJson(back.conditions[0]), evogait::sim::ToJson(c));
+  EXPECT_FALSE(back.conditions[1].engine.has_value());
+  EXPECT_EQ(back.condition_results[0].fitness, 0.25);
+  // A frame with another joint count is another version's.
+  m.trajectory()[0].frames()[1].joint_angles_rad().pop_back();
+  try {
+    ed::JobResultFromMsg(m);
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kUnsupportedVersion);
+  }
+  // No recording: no trajectory.
+  r.trajectory.reset();
+  ed::FillResult(r, m);
+  EXPECT_FALSE(ed::JobResultFromMsg(m).trajectory);
 }
 
 // A result reads back to the indicators the worker filled in.

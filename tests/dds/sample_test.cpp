@@ -27,24 +27,23 @@ using eprosima::fastrtps::rtps::SerializedPayload_t;
 
 namespace {
 
-// An EvaluationRequest whose `record` byte is 2 (CDR, little endian): Fast CDR throws
-// BadParamException for a boolean other than 0 or 1, which the generated type support does not
-// catch. Offsets count from the end of the encapsulation header.
+std::vector<unsigned char> Serialized(const msg::EvaluationRequest& r);
+
+// A well-formed request of protocol 3, recorded, as bytes (CDR, little endian, with its
+// encapsulation header); kRecordOffset is where its `record` byte lies: after the two empty ids
+// (8 bytes each with padding), the protocol version and padding (8), the three ids (16) and the
+// ten genes (80). Fast CDR throws BadParamException for a boolean other than 0 or 1, which the
+// generated type support does not catch.
+constexpr std::size_t kRecordOffset = 4 + 120;
+std::vector<unsigned char> GoodRequest() {
+  msg::EvaluationRequest r;
+  r.protocol_version(3);
+  r.record(true);
+  return Serialized(r);
+}
 const std::vector<unsigned char> kRequestWithBadBool = [] {
-  std::vector<unsigned char> b = {0x00, 0x01, 0x00, 0x00};  // encapsulation: CDR_LE
-  auto u32 = [&](std::uint32_t v) {
-    for (int k = 0; k < 4; ++k) b.push_back(static_cast<unsigned char>(v >> (8 * k)));
-  };
-  u32(1);  // 0: request_id "" (its length counts the NUL), then padding
-  b.resize(4 + 8);
-  u32(1);  // 8: worker_id ""
-  b.resize(4 + 16);
-  u32(3);             // 16: protocol_version 3, then padding to the int64
-  b.resize(4 + 40);   // 24: experiment_id, generation, individual: 0
-  b.resize(4 + 120);  // 40: the ten genes: 0.0
-  u32(1);             // 120: trial_options_json ""
-  b.push_back(0);
-  b.push_back(2);  // 125: record: 2
+  std::vector<unsigned char> b = GoodRequest();
+  b.at(kRecordOffset) = 2;
   return b;
 }();
 
@@ -101,9 +100,8 @@ TEST(Sample, ARequestWithABadBooleanIsRefused) {
   EXPECT_FALSE(ed::DeserializeSample<msg::EvaluationRequestPubSubType>(
       kRequestWithBadBool.data(), kRequestWithBadBool.size(), r));
   // The same bytes with record = 1 are a request.
-  std::vector<unsigned char> good(kRequestWithBadBool.begin(), kRequestWithBadBool.end() - 1);
-  good.push_back(1);  // (not back() = 1: GCC 12 sees a write before an empty vector's start)
-  good.insert(good.end(), {0, 0, 1, 0, 0, 0, 0});  // padding, robust_options_json ""
+  const std::vector<unsigned char> good = GoodRequest();
+  ASSERT_EQ(good.at(kRecordOffset), 1);
   ASSERT_TRUE(ed::DeserializeSample<msg::EvaluationRequestPubSubType>(good.data(), good.size(), r));
   EXPECT_EQ(r.protocol_version(), 3u);
   EXPECT_TRUE(r.record());

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "../test_domain.h"
+#include "evogait/dds/convert.h"
 #include "evogait/dds/participant.h"
 #include "evogaitPubSubTypes.h"
 
@@ -44,8 +45,9 @@ msg::EvaluationRequest Request(const std::string& request_id, const std::string&
   r.experiment_id(12);
   r.generation(3);
   r.individual(4);
-  r.trial_options_json(R"({"duration_s": 10.0, "settle_s": 1.0})");
-  r.robust_options_json(std::string(3000, 'x'));  // longer than one CDR alignment block
+  evogait::sim::Job job;
+  job.options.physics.body_mass_scale.assign(400, 1.0);  // longer than one CDR alignment block
+  evogait::dds::FillRequest(job, r);
   return r;
 }
 

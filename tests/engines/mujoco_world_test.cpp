@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstring>
 
-#include "evogait/engines/crosscheck.h"
 #include "evogait/engines/trial.h"
 #include "sim_test_util.h"
 
@@ -111,20 +110,6 @@ TEST(MujocoWorld, Deterministic) {
   EXPECT_EQ(std::memcmp(&a.indicators.accumulated_deviation_m, &b.indicators.accumulated_deviation_m, sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(&a.indicators.foot_slip_mps, &b.indicators.foot_slip_mps, sizeof(double)), 0);
   EXPECT_EQ(a.physics_steps, b.physics_steps);
-}
-
-// A crosscheck runs both engines on the same timeline and reports their agreement.
-TEST(MujocoWorld, CrosscheckRunsBothEngines) {
-  sim::TrialOptions o;
-  o.duration_s = 1.0;
-  const auto c = sim::Crosscheck(*::Nao(), ::GenomeFile("standing.json"), o);
-  EXPECT_EQ(c.bullet.physics_steps, c.mujoco.physics_steps);
-  EXPECT_TRUE(c.agreement.same_outcome);
-  EXPECT_LT(c.agreement.torso_path_rms_m, 0.01);  // standing still in both
-  const auto j = sim::ToJson(c);
-  EXPECT_TRUE(j["bullet"].contains("foot_slip_mps"));
-  EXPECT_TRUE(j["mujoco"].contains("foot_slip_mps"));
-  EXPECT_TRUE(j["agreement"].contains("speed_ratio"));
 }
 
 }  // namespace evogait::mujoco

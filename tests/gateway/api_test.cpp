@@ -61,17 +61,17 @@ json SmallExperiment(const std::string& name = "small") {
 }
 
 // A LocalFarm that also records the notifications it gets, and can be told to throw.
-class TestFarm : public Farm {
+class TestFarm : public Farm, private experiment::Evaluator {
  public:
   TestFarm() : local_(Nao(), 2, "local-test") {}
-  std::vector<WorkerInfo> Workers() override { return local_.Workers(); }
-  FarmEvaluation Evaluate(const gait::Genome& genome, const sim::TrialOptions& options, bool record,
-                          double timeout_s) override {
+  experiment::Evaluator& evaluator() override { return *this; }
+  void Evaluate(const std::vector<experiment::EvaluationJob>& jobs,
+                const std::function<void(std::size_t, const experiment::EvaluationOutcome&)>& on_done) override {
     if (evaluate_error) throw Error(*evaluate_error, "farm says no");
     if (before_evaluate) before_evaluate();
-    last_timeout_s = timeout_s;
-    return local_.Evaluate(genome, options, record, timeout_s);
+    local_.evaluator().Evaluate(jobs, on_done);
   }
+  std::vector<WorkerInfo> Workers() override { return local_.evaluator().Workers(); }
   void NotifySubmitted(std::int64_t id) override {
     submitted.push_back(id);
     if (throw_on_notify) throw Error(ErrorCode::kInternal, "no evolution service");
@@ -85,7 +85,6 @@ class TestFarm : public Farm {
   bool throw_on_notify = false;
   std::optional<ErrorCode> evaluate_error;
   std::function<void()> before_evaluate;  // runs in the request's thread, e.g. to hold it
-  double last_timeout_s = 0;
 
  private:
   LocalFarm local_;
@@ -230,7 +229,6 @@ class GatewayTest : public ::testing::Test {
     o.port = 0;
     o.bearer_token = token;
     o.max_body_bytes = max_body;
-    o.evaluation_timeout_s = 77;
     o.model_path = robot::DefaultUrdfPath();
     gateway_ = std::make_unique<Gateway>(o, farm_);
     gateway_->Start();
@@ -665,7 +663,7 @@ TEST_F(GatewayTest, BestIs404ThenTheFittest) {
 }
 
 // A single evaluation returns the simulator's own indicators and fitness, without a trajectory
-// unless asked, and passes the configured timeout to the farm.
+// unless asked.
 TEST_F(GatewayTest, EvaluateWithoutRecord) {
   const std::string before = Snapshot(db_path_);
   const auto r =
@@ -687,7 +685,6 @@ TEST_F(GatewayTest, EvaluateWithoutRecord) {
   EXPECT_EQ(j["worker"], "local-test");
   EXPECT_GT(j["wall_time_s"].get<double>(), 0.0);  // measured, not left at its default
   EXPECT_FALSE(j.contains("trajectory"));
-  EXPECT_EQ(farm_.last_timeout_s, 77);
   EXPECT_EQ(Snapshot(db_path_), before);  // single evaluations are not stored
 }
 

@@ -34,12 +34,18 @@ sim::TrialOptions Short(double duration_s = 1.0) {
   return o;
 }
 
+// One job through the farm's evaluator, as the gateway runs it.
+experiment::EvaluationOutcome Evaluate(LocalFarm& farm, const gait::Genome& g, const sim::TrialOptions& o,
+                                       bool record) {
+  return experiment::EvaluateOne(farm.evaluator(), sim::Job{g, o, {}, record});
+}
+
 }  // namespace
 
 // An evaluation is the simulator's own result for that genome, bit for bit, from this worker.
 TEST(LocalFarm, EvaluateMatchesTheSimulator) {
   LocalFarm farm(Nao(), 2, "local-test");
-  const auto out = farm.Evaluate(Walking(), Short(), false, 10.0);
+  const auto out = Evaluate(farm, Walking(), Short(), false);
   const auto direct = sim::EvaluateGait(*Nao(), Walking(), Short());
   EXPECT_EQ(out.result.fitness, direct.fitness);
   EXPECT_EQ(out.result.indicators.distance_m, direct.indicators.distance_m);
@@ -49,14 +55,14 @@ TEST(LocalFarm, EvaluateMatchesTheSimulator) {
   EXPECT_FALSE(out.trajectory.has_value());
 }
 
-// With record the trajectory of the same trial comes back in its JSON form.
+// With record the trajectory of the same trial comes back.
 TEST(LocalFarm, RecordReturnsTheTrajectory) {
   LocalFarm farm(Nao(), 1, "local-test");
-  const auto out = farm.Evaluate(Walking(), Short(), true, 10.0);
+  const auto out = Evaluate(farm, Walking(), Short(), true);
   ASSERT_TRUE(out.trajectory.has_value());
   sim::Trajectory t;
   sim::EvaluateGait(*Nao(), Walking(), Short(), &t);
-  EXPECT_EQ(*out.trajectory, sim::ToJson(t));
+  EXPECT_EQ(sim::ToJson(*out.trajectory), sim::ToJson(t));
   EXPECT_FALSE(t.frames.empty());
 }
 
@@ -64,7 +70,7 @@ TEST(LocalFarm, RecordReturnsTheTrajectory) {
 // trials it ran.
 TEST(LocalFarm, ReportsOneWorkerWithCounters) {
   LocalFarm farm(Nao(), 3, "w1");
-  auto before = farm.Workers();
+  auto before = farm.evaluator().Workers();
   ASSERT_EQ(before.size(), 1u);
   EXPECT_EQ(before[0].worker_id, "w1");
   EXPECT_FALSE(before[0].host.empty());
@@ -72,9 +78,9 @@ TEST(LocalFarm, ReportsOneWorkerWithCounters) {
   EXPECT_EQ(before[0].busy, 0);
   EXPECT_EQ(before[0].completed, 0);
   EXPECT_EQ(before[0].evaluations_per_s, 0.0);
-  farm.Evaluate(Walking(), Short(0.5), false, 10.0);
-  farm.Evaluate(Walking(), Short(0.5), false, 10.0);
-  const auto after = farm.Workers();
+  Evaluate(farm, Walking(), Short(0.5), false);
+  Evaluate(farm, Walking(), Short(0.5), false);
+  const auto after = farm.evaluator().Workers();
   EXPECT_EQ(after[0].completed, 2);
   EXPECT_EQ(after[0].busy, 0);
   EXPECT_GT(after[0].evaluations_per_s, 0.0);
@@ -86,7 +92,7 @@ TEST(LocalFarm, RejectsInvalidRequests) {
   gait::Genome bad = Walking();
   bad.frequency_hz = 99.0;
   try {
-    farm.Evaluate(bad, Short(), false, 10.0);
+    Evaluate(farm, bad, Short(), false);
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
@@ -94,9 +100,9 @@ TEST(LocalFarm, RejectsInvalidRequests) {
   }
   sim::TrialOptions o = Short();
   o.duration_s = -1;
-  EXPECT_THROW(farm.Evaluate(Walking(), o, false, 10.0), Error);
-  EXPECT_EQ(farm.Workers()[0].completed, 0);
-  EXPECT_EQ(farm.Workers()[0].busy, 0);
+  EXPECT_THROW(Evaluate(farm, Walking(), o, false), Error);
+  EXPECT_EQ(farm.evaluator().Workers()[0].completed, 0);
+  EXPECT_EQ(farm.evaluator().Workers()[0].busy, 0);
 }
 
 // A farm needs a robot model.
@@ -107,30 +113,14 @@ TEST(LocalFarm, RequiresAModel) {
 // Concurrent callers beyond the thread count wait for a slot and all get the same, correct result.
 TEST(LocalFarm, ConcurrentCallersShareTheSlots) {
   LocalFarm farm(Nao(), 2, "w1");
-  std::vector<std::future<FarmEvaluation>> calls;
+  std::vector<std::future<experiment::EvaluationOutcome>> calls;
   for (int i = 0; i < 4; ++i)
     calls.push_back(std::async(std::launch::async,
-                               [&] { return farm.Evaluate(Walking(), Short(0.5), false, 600.0); }));
+                               [&] { return Evaluate(farm, Walking(), Short(0.5), false); }));
   const auto direct = sim::EvaluateGait(*Nao(), Walking(), Short(0.5));
   for (auto& c : calls) EXPECT_EQ(c.get().result.fitness, direct.fitness);
-  EXPECT_EQ(farm.Workers()[0].completed, 4);
-  EXPECT_EQ(farm.Workers()[0].busy, 0);
-}
-
-// With every slot busy, a caller that may not wait gets kResourceExhausted.
-TEST(LocalFarm, FullFarmTimesOut) {
-  LocalFarm farm(Nao(), 1, "w1");
-  auto running = std::async(std::launch::async,
-                            [&] { return farm.Evaluate(Walking(), Short(30.0), false, 600.0); });
-  while (farm.Workers()[0].busy == 0) std::this_thread::yield();
-  try {
-    farm.Evaluate(Walking(), Short(), false, 0.0);
-    ADD_FAILURE() << "expected kResourceExhausted";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::kResourceExhausted);
-  }
-  running.get();
-  EXPECT_EQ(farm.Workers()[0].completed, 1);
+  EXPECT_EQ(farm.evaluator().Workers()[0].completed, 4);
+  EXPECT_EQ(farm.evaluator().Workers()[0].busy, 0);
 }
 
 }  // namespace evogait::gateway

@@ -85,12 +85,10 @@ class Client {
     r.request_id(request_id);
     r.worker_id(worker);
     r.protocol_version(dds::kProtocolVersion);
-    gait::Genome g;  // the neutral stance
-    r.genes(dds::ToMsg(g));
-    sim::TrialOptions o;
-    o.duration_s = duration_s;
-    o.settle_s = 0.2;
-    r.trial_options_json(sim::ToJson(o).dump());
+    sim::Job job;  // the neutral stance
+    job.options.duration_s = duration_s;
+    job.options.settle_s = 0.2;
+    dds::FillRequest(job, r);
     return r;
   }
   void Send(const msg::EvaluationRequest& r) { ASSERT_TRUE(requests_.Write(r)); }

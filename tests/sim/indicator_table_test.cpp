@@ -140,7 +140,9 @@ TEST(IndicatorTable, CsvHasEveryIndicator) {
 TEST(IndicatorTable, DdsMessageHasEveryIndicator) {
   const TrialResult r = Distinct();
   msg::EvaluationResult m;
-  dds::FillResult(r, m);
+  sim::JobResult job;
+  job.result = r;
+  dds::FillResult(job, m);
   std::set<std::string> names;
   for (const auto& i : m.indicators()) names.insert(i.name());
   EXPECT_EQ(names, TableNames());

@@ -1,7 +1,9 @@
 #include <climits>
+#include <cctype>
 #include <cmath>
 
 #include "evogait/common/error.h"
+#include "evogait/common/fields_idl.h"
 #include "evogait/common/fields_json.h"
 
 namespace evogait::fields {
@@ -166,6 +168,32 @@ std::string MarkdownTable(const std::vector<Row>& rows) {
     out.append("| `").append(r.path).append("` | ").append(r.type).append(" | ");
     if (!r.default_value.empty()) out.append("`").append(Cell(r.default_value)).append("`");
     out.append(" | ").append(Cell(r.allowed)).append(" | ").append(Cell(r.doc)).append(" |\n");
+  }
+  return out;
+}
+
+void IdlWriter::Member(std::string_view type, std::string_view key, std::string_view doc, const std::string& allowed) {
+  members.append("    ").append(type).append(" ").append(key).append(";");
+  std::string note(doc);
+  if (!allowed.empty()) note.append(" Allowed: ").append(allowed).append(".");
+  if (!only_when_.empty()) {
+    note.append(" Read only when ").append(only_when_).append(".");
+    only_when_ = {};
+  }
+  if (!note.empty()) members.append("  // ").append(note);
+  members.append("\n");
+}
+
+std::string IdlWriter::Camel(std::string_view key) {
+  std::string out;
+  bool up = true;
+  for (char c : key) {
+    if (c == '_') {
+      up = true;
+      continue;
+    }
+    out.push_back(up ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c);
+    up = false;
   }
   return out;
 }

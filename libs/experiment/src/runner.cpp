@@ -8,6 +8,7 @@
 
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
+#include "evogait/experiment/crosscheck.h"
 #include "evogait/experiment/dispatch_order.h"
 #include "evogait/sim/agreement.h"
 #include "evogait/sim/trial_json.h"
@@ -35,17 +36,6 @@ ExperimentConfig StoredConfig(const store::ExperimentRow& row) {
   return ExperimentConfigFromJson(ParseJson(row.config_json, "stored configuration"));
 }
 
-store::CrosscheckRow MakeCrosscheckRow(std::int64_t evaluation_id, const sim::TrialResult& bullet,
-                                       const sim::Trajectory& bullet_path, const sim::TrialResult& mujoco,
-                                       const sim::Trajectory& mujoco_path) {
-  store::CrosscheckRow row;
-  row.evaluation_id = evaluation_id;
-  row.bullet_json = sim::ToJson(bullet).dump();
-  row.mujoco_json = sim::ToJson(mujoco).dump();
-  row.agreement_json = sim::ToJson(sim::Compare(bullet, bullet_path, mujoco, mujoco_path)).dump();
-  return row;
-}
-
 store::EvaluationRow MakeRow(std::int64_t experiment_id, const EvaluationJob& job, const EvaluationOutcome& out) {
   store::EvaluationRow r;
   r.experiment_id = experiment_id;
@@ -55,7 +45,7 @@ store::EvaluationRow MakeRow(std::int64_t experiment_id, const EvaluationJob& jo
   r.result = out.result;
   r.wall_time_s = out.wall_time_s;
   r.worker = out.worker;
-  r.conditions_json = out.conditions_json;
+  if (!out.conditions.empty()) r.conditions_json = sim::ConditionsJson(out.conditions, out.condition_results).dump();
   return r;
 }
 
@@ -87,14 +77,11 @@ bool CrosscheckTop(store::Store& store, std::int64_t id, const ExperimentConfig&
   if (top.empty()) return true;
   std::vector<EvaluationJob> jobs;
   for (std::size_t i = 0; i < top.size(); ++i) {
-    for (int engine = 0; engine < 2; ++engine) {
-      EvaluationJob job;
+    for (EvaluationJob job :
+         CrosscheckJobs(gait::FromVector(top[i].genes), TrialOptionsFor(config, top[i].generation, top[i].individual))) {
+      job.experiment_id = id;
       job.generation = -1;  // not a generation of the search
-      job.individual = static_cast<int>(2 * i) + engine;
-      job.genome = gait::FromVector(top[i].genes);
-      job.options = TrialOptionsFor(config, top[i].generation, top[i].individual);
-      job.options.engine = engine == 0 ? sim::EngineKind::kBullet : sim::EngineKind::kMujoco;
-      job.record = true;
+      job.individual += static_cast<int>(2 * i);
       jobs.push_back(job);
     }
   }
@@ -108,11 +95,7 @@ bool CrosscheckTop(store::Store& store, std::int64_t id, const ExperimentConfig&
     return false;
   }
   for (std::size_t i = 0; i < top.size(); ++i) {
-    const auto& b = *outcomes[2 * i];
-    const auto& m = *outcomes[2 * i + 1];
-    const auto bullet_path = sim::TrajectoryFromJson(ParseJson(b.trajectory_json, "trajectory"), "trajectory");
-    const auto mujoco_path = sim::TrajectoryFromJson(ParseJson(m.trajectory_json, "trajectory"), "trajectory");
-    store.InsertCrosscheck(MakeCrosscheckRow(top[i].id, b.result, bullet_path, m.result, mujoco_path));
+    store.InsertCrosscheck(CrosscheckRowOf(top[i].id, CrosscheckOf(*outcomes[2 * i], *outcomes[2 * i + 1])));
   }
   return true;
 }
@@ -198,6 +181,7 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
     for (std::size_t k = 0; k < points.size(); ++k) {
       if (rows[k]) continue;
       EvaluationJob job;
+      job.experiment_id = id;
       job.generation = g;
       job.individual = static_cast<int>(k);
       GeneKey v = KeyOf(points[k]);

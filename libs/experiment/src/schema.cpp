@@ -1,7 +1,9 @@
 #include "evogait/experiment/schema.h"
 
 #include "evogait/common/error.h"
+#include "evogait/common/fields_idl.h"
 #include "evogait/common/fields_json.h"
+#include "evogait/sim/conditions.h"
 #include "evogait/experiment/experiment_config.h"
 #include "evogait/gait/genome.h"
 #include "evogait/sim/indicator_table.h"
@@ -94,6 +96,20 @@ std::string OptionsReference() {
         .append(" | ")
         .append(i["meaning"].get<std::string>())
         .append(" |\n");
+  return out;
+}
+
+std::string OptionsIdl() {
+  std::string out;
+  out.append("// Generated from the code's declarations by `evogait-sim schema --idl`\n");
+  out.append("// (scripts/update-reference.sh); do not edit. The trial and robust options as an\n");
+  out.append("// evaluation request carries them (idl/evogait.idl), one member per field of\n");
+  out.append("// docs/reference/options.md, in the order the code declares them.\n");
+  out.append("#ifndef EVOGAIT_OPTIONS_IDL\n#define EVOGAIT_OPTIONS_IDL\n");
+  out.append("module evogait {\nmodule msg {\n\n");
+  out.append(fields::Idl(sim::TrialOptions{}, "TrialOptions"));
+  out.append(fields::Idl(sim::RobustOptions{}, "RobustOptions"));
+  out.append("};\n};\n#endif\n");
   return out;
 }
 

@@ -1,5 +1,8 @@
 #include "evogait/local_evaluator/local_evaluator.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -7,8 +10,8 @@
 #include <mutex>
 #include <optional>
 
+#include "evogait/common/error.h"
 #include "evogait/engines/run_job.h"
-#include "evogait/sim/trial_json.h"
 
 namespace evogait::experiment {
 
@@ -17,21 +20,43 @@ EvaluationOutcome RunJob(const sim::SimModel& model, const EvaluationJob& job,
   EvaluationOutcome out;
   out.worker = worker;
   const auto start = std::chrono::steady_clock::now();
-  const sim::JobResult r = engines::RunJob(model, job);
-  out.result = r.result;
-  if (r.trajectory) out.trajectory_json = sim::ToJson(*r.trajectory).dump();
-  if (!r.conditions.empty()) out.conditions_json = sim::ConditionsJson(r.conditions, r.condition_results).dump();
+  static_cast<sim::JobResult&>(out) = engines::RunJob(model, job);
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
+
+struct LocalEvaluator::Counters {
+  std::atomic<int> busy{0};
+  std::atomic<long long> completed{0};
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  std::string host;
+};
 
 LocalEvaluator::LocalEvaluator(std::shared_ptr<const sim::SimModel> model, int threads,
                                std::string worker_name)
     : model_(std::move(model)),
       worker_(std::move(worker_name)),
-      pool_(std::make_unique<ThreadPool>(threads)) {}
+      counters_(std::make_unique<Counters>()),
+      pool_(std::make_unique<ThreadPool>(threads)) {
+  if (!model_) ThrowInvalid("LocalEvaluator: no robot model");
+  char host[256] = {};
+  counters_->host = gethostname(host, sizeof(host) - 1) == 0 ? host : "localhost";
+}
 
-LocalEvaluator::~LocalEvaluator() = default;
+LocalEvaluator::~LocalEvaluator() { pool_.reset(); }
+
+std::vector<WorkerInfo> LocalEvaluator::Workers() {
+  WorkerInfo w;
+  w.worker_id = worker_;
+  w.host = counters_->host;
+  w.capacity = pool_->threads();
+  w.busy = counters_->busy.load();
+  w.completed = counters_->completed.load();
+  const double age = std::chrono::duration<double>(std::chrono::steady_clock::now() - counters_->started).count();
+  w.evaluations_per_s = age > 0 ? static_cast<double>(w.completed) / age : 0.0;
+  w.last_seen_s_ago = 0.0;  // this process is the worker
+  return {w};
+}
 
 void LocalEvaluator::Evaluate(
     const std::vector<EvaluationJob>& jobs,
@@ -59,11 +84,14 @@ void LocalEvaluator::Evaluate(
         skip = failed;
       }
       if (!skip) {
+        ++counters_->busy;
         try {
           d.outcome = RunJob(*model_, jobs[i], worker_);
+          ++counters_->completed;
         } catch (...) {
           d.error = std::current_exception();
         }
+        --counters_->busy;
       }
       {
         std::lock_guard<std::mutex> lock(mutex);

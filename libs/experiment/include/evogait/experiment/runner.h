@@ -56,12 +56,6 @@ RunOutcome RunExperiment(store::Store& store, std::int64_t id, Evaluator& evalua
 // longer parses.
 ExperimentConfig StoredConfig(const store::ExperimentRow& row);
 
-// The store row of a crosscheck of evaluation `evaluation_id`: both engines' results of the same
-// trial and the agreement of their recorded torso paths.
-store::CrosscheckRow MakeCrosscheckRow(std::int64_t evaluation_id, const sim::TrialResult& bullet,
-                                       const sim::Trajectory& bullet_path, const sim::TrialResult& mujoco,
-                                       const sim::Trajectory& mujoco_path);
-
 // The store row of one outcome.
 store::EvaluationRow MakeRow(std::int64_t experiment_id, const EvaluationJob& job, const EvaluationOutcome& out);
 

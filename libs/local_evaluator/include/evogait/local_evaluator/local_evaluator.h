@@ -23,11 +23,15 @@ class LocalEvaluator : public Evaluator {
   ~LocalEvaluator() override;
   void Evaluate(const std::vector<EvaluationJob>& jobs,
                 const std::function<void(std::size_t, const EvaluationOutcome&)>& on_done) override;
+  // This process as one worker: its threads, the jobs running and finished, its host.
+  std::vector<WorkerInfo> Workers() override;
 
  private:
+  struct Counters;
   std::shared_ptr<const sim::SimModel> model_;
   std::string worker_;
-  std::unique_ptr<ThreadPool> pool_;
+  std::unique_ptr<Counters> counters_;
+  std::unique_ptr<ThreadPool> pool_;  // last: its threads stop before the rest goes
 };
 
 }  // namespace evogait::experiment

@@ -6,6 +6,7 @@
 #include "evogait/gait/genome.h"
 #include "evogait/common/error.h"
 #include "evogait/sim/conditions.h"
+#include "evogait/sim/job.h"
 #include "evogait/sim/options.h"
 #include "evogait/sim/trial_result.h"
 
@@ -45,24 +46,29 @@ gait::Genome GenesFromFields(const M& m) {
 msg::GaitGenes ToMsg(const gait::Genome& g);
 gait::Genome FromMsg(const msg::GaitGenes& m);
 
-// Fills the indicators of a result message, one name/value pair per row of sim::kIndicators
-// (request id, worker, ok and error untouched).
-void FillResult(const sim::TrialResult& r, msg::EvaluationResult& m);
-// The inverse: indicators it does not know are ignored (a newer worker); a missing one, or a
-// count that is not an integer or a flag that is not 0 or 1, throws Error(kUnsupportedVersion).
-sim::TrialResult ResultFromMsg(const msg::EvaluationResult& m);
+// The options as their generated messages (idl/evogait_options.idl), field for field.
+msg::TrialOptions ToMsg(const sim::TrialOptions& o);
+msg::RobustOptions ToMsg(const sim::RobustOptions& o);
 
-// What a worker runs for one evaluation request, each part validated: the trial options (the
-// request's trial_options_json, empty: the defaults), the genome, and the robust options
-// (robust_options_json, empty: one nominal trial).
-struct RequestInputs {
-  sim::TrialOptions options;
-  gait::Genome genome;
-  sim::RobustOptions robust;
-};
+// The job's genome, options and robust options into a request (ids, worker and protocol
+// version untouched). A recorded job is one nominal trial: its robust options are not sent.
+void FillRequest(const sim::Job& job, msg::EvaluationRequest& r);
+
+// Fills a result message from a job's outcome: one name/value pair per row of sim::kIndicators,
+// the recorded trajectory and every condition's outcome (request id, worker, ok, error and wall
+// time untouched).
+void FillResult(const sim::JobResult& r, msg::EvaluationResult& m);
+// The indicators alone: those it does not know are ignored (a newer worker); a missing one, or
+// a count that is not an integer or a flag that is not 0 or 1, throws Error(kUnsupportedVersion).
+sim::TrialResult ResultFromMsg(const msg::EvaluationResult& m);
+// The whole outcome: the indicators as ResultFromMsg reads them, the trajectory and the
+// conditions; a malformed trajectory or condition throws Error(kUnsupportedVersion).
+sim::JobResult JobResultFromMsg(const msg::EvaluationResult& m);
+
+// What a worker runs for one evaluation request, each part validated.
 // Throws Error(kUnsupportedVersion) for another protocol_version and Error(kInvalidArgument)
-// naming the field for malformed JSON, bad options or a bad genome.
-RequestInputs InputsFromRequest(const msg::EvaluationRequest& r);
+// naming the field for bad options or a bad genome.
+sim::Job JobFromRequest(const msg::EvaluationRequest& r);
 
 // Error codes on the wire and back (msg::ERROR_NONE reads as kInternal).
 msg::ErrorCode ToMsg(ErrorCode code);

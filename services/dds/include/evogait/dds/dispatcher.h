@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-namespace evogait::evolution {
+namespace evogait::dds {
 
 struct TaskKey {
   std::int64_t experiment_id;
@@ -111,4 +111,4 @@ class Dispatcher {
   std::uint64_t trials_timed_ = 0;
 };
 
-}  // namespace evogait::evolution
+}  // namespace evogait::dds

@@ -1,5 +1,5 @@
 // The dispatcher's bookkeeping on its own: no DDS, time passed in by the test.
-#include "dispatcher.h"
+#include "evogait/dds/dispatcher.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <map>
 #include <set>
 
-namespace evogait::evolution {
+namespace evogait::dds {
 namespace {
 
 TaskKey T(std::int64_t e, int i) {
@@ -251,4 +251,4 @@ TEST(Dispatcher, PrefetchesOnlyWhileTrialsAreShort) {
   EXPECT_TRUE(d.prefetching());
 }
 
-}  // namespace evogait::evolution
+}  // namespace evogait::dds

@@ -1,9 +1,9 @@
-#include "dispatcher.h"
+#include "evogait/dds/dispatcher.h"
 
 #include <algorithm>
 #include <cstdio>
 
-namespace evogait::evolution {
+namespace evogait::dds {
 
 bool Dispatcher::WorkerSeen(const std::string& worker_id, int capacity, double now_s, int busy) {
   const auto [it, added] = workers_.try_emplace(worker_id);
@@ -193,4 +193,4 @@ std::size_t Dispatcher::queued() const {
   return n;
 }
 
-}  // namespace evogait::evolution
+}  // namespace evogait::dds

@@ -1,1 +1,0 @@
-evogait_add_test(evolution_tests SOURCES dispatcher_test.cpp LIBS evogait_dispatcher)
