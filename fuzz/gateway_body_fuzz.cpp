@@ -5,7 +5,7 @@
 //     what is stored and answered: its JSON form, the planned evaluations, the notes.
 //   POST /api/v1/evaluations: gateway::JsonBody -> {"genome", "trial", "engine", "record"} ->
 //     gait::GenomeFromJson, sim::TrialOptionsFromJson, the engine and the duration limit.
-// A refusal is an HttpError or an Error; its message must serialise as the JSON error body.
+// A refusal is an Error; its message must serialise as the JSON error body.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -54,8 +54,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       SubmitExperiment(req);
     else if (route == "evaluations")
       Evaluate(req);
-  } catch (const gateway::HttpError& e) {
-    (void)gateway::Dump({{"error", e.what()}});
   } catch (const Error& e) {
     (void)gateway::Dump({{"error", e.what()}});
   }

@@ -1,7 +1,7 @@
 // Fuzzes what the gateway reads from a request's target: the text before the first '?' as a
 // path id (gateway::ParseId) and the rest as the query string, decoded by cpp-httplib as its
 // server does and read through gateway::QueryParams with the parameter sets of the API's routes
-// and every typed accessor. A refusal is an HttpError (or Error); its message, which may echo
+// and every typed accessor. A refusal is an Error; its message, which may echo
 // any byte of the request, must still serialise as the JSON error body.
 #include <climits>
 #include <cstddef>
@@ -21,7 +21,6 @@
 namespace {
 
 using namespace evogait;
-using gateway::HttpError;
 
 // The error body the gateway would send; Dump must never throw on what a message holds.
 void Answer(const std::string& message) {
@@ -33,8 +32,6 @@ template <class F>
 void Try(F&& f) {
   try {
     f();
-  } catch (const HttpError& e) {
-    Answer(e.what());
   } catch (const Error& e) {
     Answer(e.what());
   }
@@ -44,7 +41,7 @@ void Try(F&& f) {
 void ReadAll(const httplib::Request& req, std::initializer_list<std::string_view> allowed) {
   std::vector<std::string> keys(allowed.begin(), allowed.end());
   try {
-    const gateway::QueryParams q(req, allowed);
+    const gateway::QueryParams q(req, keys);
     for (const auto& k : keys) {
       Try([&] { (void)q.Get(k); });
       Try([&] { (void)q.Int(k, 50, 1, 500); });
@@ -55,7 +52,7 @@ void ReadAll(const httplib::Request& req, std::initializer_list<std::string_view
       Try([&] { (void)q.OneOf(k, {"asc", "desc"}, "asc"); });
       Try([&] { (void)q.OneOf(k, {}, ""); });
     }
-  } catch (const HttpError& e) {
+  } catch (const Error& e) {
     Answer(e.what());
   }
 }

@@ -20,6 +20,7 @@ add_library(evogait_gateway
   web_bundle.cpp
   http.cpp
   query.cpp
+  router.cpp
   views.cpp
   metrics.cpp
   openapi.cpp

@@ -31,6 +31,7 @@
 #include "evogait/experiment/schema.h"
 #include "openapi.h"
 #include "query.h"
+#include "router.h"
 #include "store_pool.h"
 #include "views.h"
 #include "web_bundle.h"
@@ -54,24 +55,13 @@ std::vector<std::string_view> StatusNames() {
 
 store::ExperimentRow RequireExperiment(const store::Store& s, std::int64_t id) {
   auto row = s.GetExperiment(id);
-  if (!row) throw HttpError(404, "experiment " + std::to_string(id) + " does not exist");
+  if (!row) throw Error(ErrorCode::kNotFound, "experiment " + std::to_string(id) + " does not exist");
   return *row;
 }
 
 }  // namespace
 
 struct Gateway::Impl {
-  using Args = std::vector<std::string>;  // the route's captured path segments
-  using Handler = void (Impl::*)(const httplib::Request&, httplib::Response&, const Args&);
-
-  struct Route {
-    std::string method;
-    std::regex pattern;
-    std::string label;  // the path template, as in the OpenAPI document
-    bool mutating;
-    Handler handler;
-  };
-
   Impl(GatewayOptions o, Farm& f)
       : options(std::move(o)), farm(f), pool(options.db_path, PoolOptions(options)) {
     // The robot model's joint limits, for exports. A gateway without a model still serves
@@ -85,37 +75,34 @@ struct Gateway::Impl {
     } else {
       robot_error = "no robot model configured (--model)";
     }
-    const std::string id = "([^/]+)";
-    auto add = [&](const char* method, const std::string& regex, const char* label, Handler h) {
-      routes.push_back({method, std::regex("/api/v1" + regex), std::string("/api/v1") + label,
-                        std::string(method) != "GET", h});
+    // The routes, declared (router.h): method, path, query parameters, access, handler.
+    auto add = [&](const char* method, const char* path, std::vector<std::string> params, void (Impl::*h)(const Call&, httplib::Response&)) {
+      router.Add({method, path, std::move(params), std::string(method) == "GET" ? Access::kPublic : Access::kToken,
+                  [this, h](const Call& c, httplib::Response& res) { (this->*h)(c, res); }});
     };
-    add("GET", "/experiments", "/experiments", &Impl::ListExperiments);
-    add("POST", "/experiments", "/experiments", &Impl::SubmitExperiment);
-    add("GET", "/experiments/" + id, "/experiments/{id}", &Impl::GetExperiment);
-    add("DELETE", "/experiments/" + id, "/experiments/{id}", &Impl::DeleteExperiment);
-    add("POST", "/experiments/" + id + "/cancel", "/experiments/{id}/cancel",
-        &Impl::CancelExperiment);
-    add("POST", "/experiments/" + id + "/resume", "/experiments/{id}/resume",
-        &Impl::ResumeExperiment);
-    add("GET", "/experiments/" + id + "/series", "/experiments/{id}/series", &Impl::Series);
-    add("GET", "/experiments/" + id + "/generations", "/experiments/{id}/generations",
-        &Impl::Generations);
-    add("GET", "/experiments/" + id + "/evaluations", "/experiments/{id}/evaluations",
-        &Impl::Evaluations);
-    add("GET", "/experiments/" + id + "/best", "/experiments/{id}/best", &Impl::Best);
-    add("GET", "/experiments/" + id + "/pareto", "/experiments/{id}/pareto", &Impl::Pareto);
-    add("POST", "/evaluations", "/evaluations", &Impl::Evaluate);
-    add("GET", "/evaluations/" + id, "/evaluations/{id}", &Impl::GetEvaluation);
-    add("GET", "/evaluations/" + id + "/export", "/evaluations/{id}/export", &Impl::Export);
-    add("GET", "/evaluations/" + id + "/trajectory", "/evaluations/{id}/trajectory", &Impl::TrajectoryOf);
-    add("GET", "/robot", "/robot", &Impl::Robot);
-    add("POST", "/evaluations/" + id + "/crosscheck", "/evaluations/{id}/crosscheck", &Impl::CrosscheckEvaluation);
-    add("GET", "/workers", "/workers", &Impl::Workers);
-    add("GET", "/healthz", "/healthz", &Impl::Healthz);
-    add("GET", "/metrics", "/metrics", &Impl::Metrics);
-    add("GET", "/openapi\\.json", "/openapi.json", &Impl::OpenApi);
-    add("GET", "/schema", "/schema", &Impl::Schema);
+    add("GET", "/experiments", {"status", "limit", "offset"}, &Impl::ListExperiments);
+    add("POST", "/experiments", {}, &Impl::SubmitExperiment);
+    add("GET", "/experiments/{id}", {}, &Impl::GetExperiment);
+    add("DELETE", "/experiments/{id}", {}, &Impl::DeleteExperiment);
+    add("POST", "/experiments/{id}/cancel", {}, &Impl::CancelExperiment);
+    add("POST", "/experiments/{id}/resume", {}, &Impl::ResumeExperiment);
+    add("GET", "/experiments/{id}/series", {"fields", "max_points"}, &Impl::Series);
+    add("GET", "/experiments/{id}/generations", {}, &Impl::Generations);
+    add("GET", "/experiments/{id}/evaluations",
+        {"sort", "order", "fell", "generation", "min_fitness", "limit", "offset", "format"}, &Impl::Evaluations);
+    add("GET", "/experiments/{id}/best", {}, &Impl::Best);
+    add("GET", "/experiments/{id}/pareto", {"generation"}, &Impl::Pareto);
+    add("POST", "/evaluations", {}, &Impl::Evaluate);
+    add("GET", "/evaluations/{id}", {}, &Impl::GetEvaluation);
+    add("GET", "/evaluations/{id}/export", {"format", "duration_s", "rate_hz"}, &Impl::Export);
+    add("GET", "/evaluations/{id}/trajectory", {}, &Impl::TrajectoryOf);
+    add("GET", "/robot", {}, &Impl::Robot);
+    add("POST", "/evaluations/{id}/crosscheck", {}, &Impl::CrosscheckEvaluation);
+    add("GET", "/workers", {}, &Impl::Workers);
+    add("GET", "/healthz", {}, &Impl::Healthz);
+    add("GET", "/metrics", {}, &Impl::Metrics);
+    add("GET", "/openapi.json", {}, &Impl::OpenApi);
+    add("GET", "/schema", {}, &Impl::Schema);
   }
 
   // One of the on-demand simulations (POST /evaluations, a crosscheck, a trajectory replay) in
@@ -147,19 +134,13 @@ struct Gateway::Impl {
 
   // ---- Dispatch ----
 
-  std::string RouteLabel(const std::string& path) const {
-    for (const auto& r : routes)
-      if (std::regex_match(path, r.pattern)) return r.label;
-    return "unmatched";
-  }
-
   // The dashboard's files: only those its bundle lists (web_bundle.h); "/" is index.html. Its
   // files are not content-hashed, so browsers revalidate them (Cache-Control: no-cache).
   void ServeWeb(const httplib::Request& req, httplib::Response& res) {
     if (!web.Built())
-      throw HttpError(404, "the dashboard is not built here: scripts/demo.sh builds it (web/, npm run build)");
+      throw Error(ErrorCode::kNotFound, "the dashboard is not built here: scripts/demo.sh builds it (web/, npm run build)");
     const auto file = web.Resolve(req.path);
-    if (!file) throw HttpError(404, "no such file");
+    if (!file) throw Error(ErrorCode::kNotFound, "no such file");
     static const std::map<std::string, std::string> types = {
         {".html", "text/html; charset=utf-8"}, {".js", "text/javascript; charset=utf-8"},
         {".css", "text/css; charset=utf-8"},   {".svg", "image/svg+xml"},
@@ -167,7 +148,7 @@ struct Gateway::Impl {
         {".map", "application/json"},          {".ico", "image/x-icon"}};
     const auto it = types.find(file->extension().string());
     std::ifstream in(*file, std::ios::binary);
-    if (!in) throw HttpError(404, "no such file");
+    if (!in) throw Error(ErrorCode::kNotFound, "no such file");
     std::stringstream ss;
     ss << in.rdbuf();
     res.status = 200;
@@ -183,34 +164,22 @@ struct Gateway::Impl {
         ServeWeb(req, res);
         return;
       }
-      std::set<std::string> allowed;
-      for (const auto& r : routes) {
-        std::smatch m;
-        if (!std::regex_match(req.path, m, r.pattern)) continue;
-        allowed.insert(r.method);
-        if (r.method != method) continue;
-        if (r.mutating) {
-          Authorize(req);
-          if (method == "POST") RequireJsonContentType(req);
-        }
-        Args args;
-        for (std::size_t i = 1; i < m.size(); ++i) args.push_back(m[i].str());
-        (this->*r.handler)(req, res, args);
-        return;
-      }
-      if (allowed.empty()) throw HttpError(404, "no route " + req.method + " " + req.path);
       std::string allow;
-      for (const auto& a : allowed) allow += (allow.empty() ? "" : ", ") + a;
-      res.set_header("Allow", allow);
-      throw HttpError(405, "method " + req.method + " not allowed on " + req.path +
-                               " (allowed: " + allow + ")");
-    } catch (const HttpError& e) {
-      if (e.status() == 401) res.set_header("WWW-Authenticate", "Bearer");
-      SendError(res, e.status(), e.what());
+      Router::Match match;
+      try {
+        match = router.Find(method, req.path, allow);
+      } catch (const Error& e) {
+        if (e.code() == ErrorCode::kMethodNotAllowed) res.set_header("Allow", allow);
+        throw;
+      }
+      if (match.route->access == Access::kToken) Authorize(req);
+      if (method == "POST") RequireJsonContentType(req);
+      match.route->handler(router.MakeCall(req, match), res);
     } catch (const Error& e) {
       // Busy (the database, the farm, the on-demand queue): worth a retry in a moment.
       if (e.code() == ErrorCode::kUnavailable || e.code() == ErrorCode::kResourceExhausted)
         res.set_header("Retry-After", "1");
+      if (e.code() == ErrorCode::kUnauthenticated) res.set_header("WWW-Authenticate", "Bearer");
       SendError(res, HttpStatus(e.code()), e.what());
     } catch (const std::exception& e) {
       SendError(res, 500, std::string("internal error: ") + e.what());
@@ -226,7 +195,7 @@ struct Gateway::Impl {
     const bool ok = header.size() > prefix.size() &&
                     Lower(header.substr(0, prefix.size())) == prefix &&
                     ConstantTimeEquals(Trim(header.substr(prefix.size())), options.bearer_token);
-    if (!ok) throw HttpError(401, "missing or invalid bearer token");
+    if (!ok) throw Error(ErrorCode::kUnauthenticated, "missing or invalid bearer token");
   }
 
   // Responses httplib produces itself (oversized or malformed requests) get a JSON error body.
@@ -254,13 +223,13 @@ struct Gateway::Impl {
   }
 
   void Count(const httplib::Request& req, const httplib::Response& res) {
-    metrics.CountRequest(req.method, RouteLabel(req.path), res.status);
+    metrics.CountRequest(req.method, router.Label(req.path), res.status);
   }
 
   // ---- Experiments ----
 
-  void ListExperiments(const httplib::Request& req, httplib::Response& res, const Args&) {
-    const QueryParams q(req, {"status", "limit", "offset"});
+  void ListExperiments(const Call& call, httplib::Response& res) {
+    const QueryParams& q = call.query;
     std::optional<store::ExperimentStatus> status;
     if (q.Get("status")) status = store::ExperimentStatusFromString(q.OneOf("status", StatusNames(), ""));
     const int limit = q.Int("limit", 50, 1, kMaxListLimit);
@@ -276,8 +245,8 @@ struct Gateway::Impl {
               {"offset", offset}});
   }
 
-  void SubmitExperiment(const httplib::Request& req, httplib::Response& res, const Args&) {
-    const QueryParams q(req, {});
+  void SubmitExperiment(const Call& call, httplib::Response& res) {
+    const httplib::Request& req = call.request;
     const nlohmann::json body = JsonBody(req);
     const experiment::ExperimentConfig config = experiment::ExperimentConfigFromJson(body);
     std::int64_t id = 0;
@@ -302,16 +271,14 @@ struct Gateway::Impl {
     SendJson(res, 201, answer);
   }
 
-  void GetExperiment(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(req, {});
-    const std::int64_t id = ParseId(args[0]);
+  void GetExperiment(const Call& call, httplib::Response& res) {
+    const std::int64_t id = call.ids[0];
     auto s = pool.Acquire();
     SendJson(res, 200, ExperimentDetail(*s, RequireExperiment(*s, id)));
   }
 
-  void CancelExperiment(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(req, {});
-    const std::int64_t id = ParseId(args[0]);
+  void CancelExperiment(const Call& call, httplib::Response& res) {
+    const std::int64_t id = call.ids[0];
     json body;
     {
       auto s = pool.Acquire();
@@ -320,7 +287,7 @@ struct Gateway::Impl {
       if (!s->Transition(id, {store::ExperimentStatus::kQueued, store::ExperimentStatus::kRunning},
                          store::ExperimentStatus::kCancelled)) {
         const auto row = RequireExperiment(*s, id);
-        throw HttpError(409, "experiment " + std::to_string(id) + " is already " +
+        throw Error(ErrorCode::kFailedPrecondition, "experiment " + std::to_string(id) + " is already " +
                                  std::string(store::ToString(row.status)));
       }
       body = ExperimentDetail(*s, RequireExperiment(*s, id));
@@ -335,16 +302,15 @@ struct Gateway::Impl {
 
   // Queues a failed or cancelled experiment again. The evolution service replays its stored
   // evaluations into a fresh optimiser with the same seed and carries on (docs/concepts/optimisers.md).
-  void ResumeExperiment(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(req, {});
-    const std::int64_t id = ParseId(args[0]);
+  void ResumeExperiment(const Call& call, httplib::Response& res) {
+    const std::int64_t id = call.ids[0];
     json body;
     {
       auto s = pool.Acquire();
       if (!s->Transition(id, {store::ExperimentStatus::kFailed, store::ExperimentStatus::kCancelled},
                          store::ExperimentStatus::kQueued)) {
         const auto row = RequireExperiment(*s, id);
-        throw HttpError(409, "experiment " + std::to_string(id) + " is " + std::string(store::ToString(row.status)) +
+        throw Error(ErrorCode::kFailedPrecondition, "experiment " + std::to_string(id) + " is " + std::string(store::ToString(row.status)) +
                                  ": only failed or cancelled experiments resume");
       }
       body = ExperimentDetail(*s, RequireExperiment(*s, id));
@@ -359,14 +325,13 @@ struct Gateway::Impl {
 
   // Deletes a finished experiment with every row it has; a queued or running one must be
   // cancelled first.
-  void DeleteExperiment(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(req, {});
-    const std::int64_t id = ParseId(args[0]);
+  void DeleteExperiment(const Call& call, httplib::Response& res) {
+    const std::int64_t id = call.ids[0];
     auto s = pool.Acquire();
     if (!s->DeleteExperiment(id, {store::ExperimentStatus::kCompleted, store::ExperimentStatus::kCancelled,
                                   store::ExperimentStatus::kFailed})) {
       const auto row = RequireExperiment(*s, id);
-      throw HttpError(409, "experiment " + std::to_string(id) + " is " + std::string(store::ToString(row.status)) +
+      throw Error(ErrorCode::kFailedPrecondition, "experiment " + std::to_string(id) + " is " + std::string(store::ToString(row.status)) +
                                ": cancel it before deleting it");
     }
     {
@@ -378,9 +343,9 @@ struct Gateway::Impl {
 
   // Columns of chosen fields for every evaluation of an experiment, or an even subsample of
   // them for large experiments (?max_points, default 5000; the best evaluation is always in).
-  void Series(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(req, {"fields", "max_points"});
-    const std::int64_t id = ParseId(args[0]);
+  void Series(const Call& call, httplib::Response& res) {
+    const QueryParams& q = call.query;
+    const std::int64_t id = call.ids[0];
     const auto fields_text = q.Get("fields").value_or("fitness,speed_mps,lateral_deviation_m");
     std::vector<std::string> fields;
     for (std::size_t start = 0; start <= fields_text.size();) {
@@ -389,9 +354,9 @@ struct Gateway::Impl {
       if (end > start) fields.push_back(Trim(fields_text.substr(start, end - start)));
       start = end + 1;
     }
-    if (fields.empty() || fields.size() > 32) throw HttpError(400, "fields: name 1 to 32 fields");
+    if (fields.empty() || fields.size() > 32) throw Error(ErrorCode::kInvalidArgument, "fields: name 1 to 32 fields");
     const auto max_points = static_cast<long long>(q.Number("max_points").value_or(5000));
-    if (max_points < 10 || max_points > 1000000) throw HttpError(400, "max_points: must be in [10, 1000000]");
+    if (max_points < 10 || max_points > 1000000) throw Error(ErrorCode::kInvalidArgument, "max_points: must be in [10, 1000000]");
     auto s = pool.Acquire();
     RequireExperiment(*s, id);
     const auto total = s->CountEvaluations(id, store::EvaluationQuery{});
@@ -411,7 +376,7 @@ struct Gateway::Impl {
         if (e.contains(f)) v = &e[f];
         else if (e.contains("indicators") && e["indicators"].contains(f)) v = &e["indicators"][f];
         else if (e.contains("genome") && e["genome"].contains(f)) v = &e["genome"][f];
-        if (!v) throw HttpError(400, "fields: \"" + f + "\" is not an evaluation field, indicator or gene");
+        if (!v) throw Error(ErrorCode::kInvalidArgument, "fields: \"" + f + "\" is not an evaluation field, indicator or gene");
         columns[f].push_back(*v);
       }
     }
@@ -421,9 +386,9 @@ struct Gateway::Impl {
 
   // The objectives, the hypervolume of every generation's front, and one generation's front
   // (the last by default, ?generation=G for another).
-  void Pareto(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(req, {"generation"});
-    const std::int64_t id = ParseId(args[0]);
+  void Pareto(const Call& call, httplib::Response& res) {
+    const QueryParams& q = call.query;
+    const std::int64_t id = call.ids[0];
     auto s = pool.Acquire();
     const auto row = RequireExperiment(*s, id);
     const auto config = experiment::StoredConfig(row);
@@ -450,9 +415,8 @@ struct Gateway::Impl {
     SendJson(res, 200, {{"experiment_id", id}, {"objectives", objectives}, {"hypervolume", history}, {"front", front}});
   }
 
-  void Generations(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(req, {});
-    const std::int64_t id = ParseId(args[0]);
+  void Generations(const Call& call, httplib::Response& res) {
+    const std::int64_t id = call.ids[0];
     auto s = pool.Acquire();
     const auto row = RequireExperiment(*s, id);
     // Generation rows never change once written, so the serialized list is kept per
@@ -478,17 +442,17 @@ struct Gateway::Impl {
     res.set_content(body, kJson);
   }
 
-  void Evaluations(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(
-        req, {"sort", "order", "fell", "generation", "min_fitness", "limit", "offset", "format"});
-    const std::int64_t id = ParseId(args[0]);
+  void Evaluations(const Call& call, httplib::Response& res) {
+    const httplib::Request& req = call.request;
+    const QueryParams& q = call.query;
+    const std::int64_t id = call.ids[0];
     store::EvaluationQuery query;
     query.order_by = q.Get("sort").value_or("id");
     const auto& columns = store::SortColumns();
     if (std::find(columns.begin(), columns.end(), query.order_by) == columns.end()) {
       std::string list;
       for (std::string_view c : columns) list += (list.empty() ? "" : ", ") + std::string(c);
-      throw HttpError(400, "sort: unknown column \"" + query.order_by + "\" (one of " + list + ")");
+      throw Error(ErrorCode::kInvalidArgument, "sort: unknown column \"" + query.order_by + "\" (one of " + list + ")");
     }
     query.descending = q.OneOf("order", {"asc", "desc"}, "asc") == "desc";
     query.fell = q.Bool("fell");
@@ -522,13 +486,12 @@ struct Gateway::Impl {
               {"offset", query.offset}});
   }
 
-  void Best(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(req, {});
-    const std::int64_t id = ParseId(args[0]);
+  void Best(const Call& call, httplib::Response& res) {
+    const std::int64_t id = call.ids[0];
     auto s = pool.Acquire();
     RequireExperiment(*s, id);
     const auto best = s->Best(id);
-    if (!best) throw HttpError(404, "experiment " + std::to_string(id) + " has no evaluations yet");
+    if (!best) throw Error(ErrorCode::kNotFound, "experiment " + std::to_string(id) + " has no evaluations yet");
     json j = experiment::EvaluationToJson(*best);
     json checks = json::array();
     for (const auto& c : s->Crosschecks(best->id)) checks.push_back(CrosscheckToJson(c));
@@ -538,8 +501,8 @@ struct Gateway::Impl {
 
   // ---- Single evaluations and workers ----
 
-  void Evaluate(const httplib::Request& req, httplib::Response& res, const Args&) {
-    const QueryParams q(req, {});
+  void Evaluate(const Call& call, httplib::Response& res) {
+    const httplib::Request& req = call.request;
     const auto [genome, trial, record] = ParseEvaluateRequest(JsonBody(req));
 
     // The farm's errors (and a worker's refusal, with its own code) map through HttpStatus().
@@ -570,12 +533,11 @@ struct Gateway::Impl {
   }
 
   // One stored evaluation with its crosschecks.
-  void GetEvaluation(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(req, {});
-    const std::int64_t id = ParseId(args[0]);
+  void GetEvaluation(const Call& call, httplib::Response& res) {
+    const std::int64_t id = call.ids[0];
     auto s = pool.Acquire();
     const auto row = s->GetEvaluation(id);
-    if (!row) throw HttpError(404, "evaluation " + std::to_string(id) + " does not exist");
+    if (!row) throw Error(ErrorCode::kNotFound, "evaluation " + std::to_string(id) + " does not exist");
     json j = experiment::EvaluationToJson(*row);
     j["experiment_id"] = row->experiment_id;
     json checks = json::array();
@@ -587,15 +549,14 @@ struct Gateway::Impl {
   // A stored evaluation judged by both engines on the farm: its genome and trial options (the
   // nominal trial of a robust experiment), once in Bullet and once in MuJoCo, both recorded so
   // that the torso paths can be compared; the result is stored with the evaluation.
-  void CrosscheckEvaluation(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(req, {});
-    const std::int64_t id = ParseId(args[0]);
+  void CrosscheckEvaluation(const Call& call, httplib::Response& res) {
+    const std::int64_t id = call.ids[0];
     gait::Genome genome;
     sim::TrialOptions trial;
     {
       auto s = pool.Acquire();
       const auto row = s->GetEvaluation(id);
-      if (!row) throw HttpError(404, "evaluation " + std::to_string(id) + " does not exist");
+      if (!row) throw Error(ErrorCode::kNotFound, "evaluation " + std::to_string(id) + " does not exist");
       genome = gait::FromVector(row->genes);
       trial = StoredTrialOptions(*s, *row);
     }
@@ -613,9 +574,8 @@ struct Gateway::Impl {
   // worker: the trial is deterministic, so its indicators are the stored ones (for a robust
   // evaluation, whose stored indicators are its worst condition's, this is the nominal trial).
   // The recording carries the servo targets the trial commanded. Kept for the gateway's lifetime.
-  void TrajectoryOf(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(req, {});
-    const std::int64_t id = ParseId(args[0]);
+  void TrajectoryOf(const Call& call, httplib::Response& res) {
+    const std::int64_t id = call.ids[0];
     {
       std::lock_guard<std::mutex> lock(trajectory_mutex);
       const auto it = trajectories.find(id);
@@ -631,7 +591,7 @@ struct Gateway::Impl {
     {
       auto s = pool.Acquire();
       const auto row = s->GetEvaluation(id);
-      if (!row) throw HttpError(404, "evaluation " + std::to_string(id) + " does not exist");
+      if (!row) throw Error(ErrorCode::kNotFound, "evaluation " + std::to_string(id) + " does not exist");
       genome = gait::FromVector(row->genes);
       trial = StoredTrialOptions(*s, *row);
       robust = experiment::StoredConfig(RequireExperiment(*s, row->experiment_id)).robust.conditions > 0;
@@ -661,16 +621,15 @@ struct Gateway::Impl {
 
   // The robot as the dashboard draws it: every URDF link with its boxes, every joint with its
   // origin, axis and limits, and the posture the trials hold the arms and head in.
-  void Robot(const httplib::Request& req, httplib::Response& res, const Args&) {
-    const QueryParams q(req, {});
+  void Robot(const Call&, httplib::Response& res) {
     if (!robot) throw Error(ErrorCode::kUnavailable, "robot: " + robot_error);
     SendJson(res, 200, RobotModelToJson(*robot));
   }
 
   // A stored evaluation's gait for a real Nao (docs/reference/api.md).
-  void Export(const httplib::Request& req, httplib::Response& res, const Args& args) {
-    const QueryParams q(req, {"format", "duration_s", "rate_hz"});
-    const std::int64_t id = ParseId(args[0]);
+  void Export(const Call& call, httplib::Response& res) {
+    const QueryParams& q = call.query;
+    const std::int64_t id = call.ids[0];
     const std::string format = q.OneOf("format", {"naoqi-python", "json", "csv"}, "naoqi-python");
     exporter::ExportOptions o;
     if (auto d = q.Number("duration_s")) o.duration_s = *d;
@@ -678,7 +637,7 @@ struct Gateway::Impl {
     if (!robot) throw Error(ErrorCode::kUnavailable, "export: " + robot_error);
     auto s = pool.Acquire();
     const auto row = s->GetEvaluation(id);
-    if (!row) throw HttpError(404, "evaluation " + std::to_string(id) + " does not exist");
+    if (!row) throw Error(ErrorCode::kNotFound, "evaluation " + std::to_string(id) + " does not exist");
     const auto experiment = RequireExperiment(*s, row->experiment_id);
     const auto config = experiment::StoredConfig(experiment);
     const sim::TrialOptions trial = experiment::TrialOptionsFor(config, row->generation, row->individual);
@@ -704,8 +663,7 @@ struct Gateway::Impl {
     }
   }
 
-  void Workers(const httplib::Request& req, httplib::Response& res, const Args&) {
-    const QueryParams q(req, {});
+  void Workers(const Call&, httplib::Response& res) {
     json items = json::array();
     long long capacity = 0;
     for (const auto& w : farm.evaluator().Workers()) {
@@ -717,8 +675,7 @@ struct Gateway::Impl {
 
   // ---- Operations ----
 
-  void Healthz(const httplib::Request& req, httplib::Response& res, const Args&) {
-    const QueryParams q(req, {});
+  void Healthz(const Call&, httplib::Response& res) {
     try {
       // A fresh connection, so the check covers opening the file, not only a pooled handle.
       const auto s = store::Store::Open(options.db_path);
@@ -730,8 +687,7 @@ struct Gateway::Impl {
     }
   }
 
-  void Metrics(const httplib::Request& req, httplib::Response& res, const Args&) {
-    const QueryParams q(req, {});
+  void Metrics(const Call&, httplib::Response& res) {
     std::vector<WorkerInfo> workers;
     try {
       workers = farm.evaluator().Workers();
@@ -749,15 +705,13 @@ struct Gateway::Impl {
     res.set_content(text, "text/plain; version=0.0.4");
   }
 
-  void Schema(const httplib::Request& req, httplib::Response& res, const Args&) {
-    const QueryParams q(req, {});
+  void Schema(const Call&, httplib::Response& res) {
     static const std::string document = Dump(experiment::SchemaDocument());
     res.status = 200;
     res.set_content(document, kJson);
   }
 
-  void OpenApi(const httplib::Request& req, httplib::Response& res, const Args&) {
-    const QueryParams q(req, {});
+  void OpenApi(const Call&, httplib::Response& res) {
     res.status = 200;
     res.set_content(Dump(OpenApiDocument()), kJson);
   }
@@ -767,7 +721,7 @@ struct Gateway::Impl {
   StorePool pool;
   WebBundle web{options.web_dir};
   std::atomic<int> on_demand{0};  // on-demand simulations in progress (OnDemandSlot)
-  std::vector<Route> routes;
+  Router router;
   gateway::Metrics metrics;
   std::unique_ptr<robot::RobotModel> robot;  // joint limits for exports; null without a model
   std::mutex trajectory_mutex;
@@ -886,7 +840,7 @@ void Gateway::Start() {
 
 std::vector<std::pair<std::string, std::string>> Gateway::Routes() const {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& r : impl_->routes) out.emplace_back(r.method, r.label);
+  for (const auto& r : impl_->router.routes()) out.emplace_back(r.method, impl_->router.prefix() + r.path);
   return out;
 }
 

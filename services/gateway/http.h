@@ -1,28 +1,16 @@
-// Small HTTP helpers of the gateway: the error a handler throws, JSON responses, header
-// parsing.
+// Small HTTP helpers of the gateway: JSON responses, header parsing. A handler refuses a
+// request by throwing evogait::Error, whose code gives the status (error.h).
 #pragma once
 
 #include <httplib.h>
 
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 #include <string>
 
 namespace evogait::gateway {
 
 inline constexpr const char* kJson = "application/json";
 inline constexpr const char* kCsv = "text/csv";
-
-// A response with a status other than 200 and an error message, thrown by the handlers.
-class HttpError : public std::runtime_error {
- public:
-  HttpError(int status, const std::string& message)
-      : std::runtime_error(message), status_(status) {}
-  int status() const { return status_; }
-
- private:
-  int status_;
-};
 
 // Never throws on invalid UTF-8 (a query parameter echoed in a message may contain any byte).
 std::string Dump(const nlohmann::json& j);

@@ -13,12 +13,11 @@ namespace evogait::gateway {
 
 using nlohmann::json;
 
-QueryParams::QueryParams(const httplib::Request& req,
-                         std::initializer_list<std::string_view> allowed) {
+QueryParams::QueryParams(const httplib::Request& req, const std::vector<std::string>& allowed) {
   for (const auto& [key, value] : req.params) {
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-      throw HttpError(400, key + ": unknown query parameter");
-    if (!values_.emplace(key, value).second) throw HttpError(400, key + ": given more than once");
+      throw Error(ErrorCode::kInvalidArgument, key + ": unknown query parameter");
+    if (!values_.emplace(key, value).second) throw Error(ErrorCode::kInvalidArgument, key + ": given more than once");
   }
 }
 
@@ -33,7 +32,7 @@ int QueryParams::Int(const std::string& key, int fallback, int lo, int hi) const
   if (!s) return fallback;
   auto v = ParseInt(*s);
   if (!v || *v < lo || *v > hi)
-    throw HttpError(400, key + ": must be an integer in [" + std::to_string(lo) + ", " +
+    throw Error(ErrorCode::kInvalidArgument, key + ": must be an integer in [" + std::to_string(lo) + ", " +
                              std::to_string(hi) + "]");
   return static_cast<int>(*v);
 }
@@ -42,7 +41,7 @@ std::optional<double> QueryParams::Number(const std::string& key) const {
   auto s = Get(key);
   if (!s) return std::nullopt;
   auto v = ParseDouble(*s);
-  if (!v) throw HttpError(400, key + ": must be a finite number");
+  if (!v) throw Error(ErrorCode::kInvalidArgument, key + ": must be a finite number");
   return v;
 }
 
@@ -51,7 +50,7 @@ std::optional<bool> QueryParams::Bool(const std::string& key) const {
   if (!s) return std::nullopt;
   if (*s == "true" || *s == "1") return true;
   if (*s == "false" || *s == "0") return false;
-  throw HttpError(400, key + ": must be true or false");
+  throw Error(ErrorCode::kInvalidArgument, key + ": must be true or false");
 }
 
 std::string QueryParams::OneOf(const std::string& key, const std::vector<std::string_view>& choices,
@@ -62,7 +61,7 @@ std::string QueryParams::OneOf(const std::string& key, const std::vector<std::st
     if (*s == c) return *s;
   std::string list;
   for (std::string_view c : choices) list += (list.empty() ? "" : ", ") + std::string(c);
-  throw HttpError(400, key + ": must be one of " + list);
+  throw Error(ErrorCode::kInvalidArgument, key + ": must be one of " + list);
 }
 
 std::optional<long long> ParseInt(const std::string& s) {
@@ -85,7 +84,7 @@ std::int64_t ParseId(const std::string& text) {
   const bool digits =
       !text.empty() && text.size() <= 18 &&
       std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-  if (!digits) throw HttpError(400, "id: \"" + text + "\" is not a positive integer");
+  if (!digits) throw Error(ErrorCode::kInvalidArgument, "id: \"" + text + "\" is not a positive integer");
   return *ParseInt(text);
 }
 
@@ -95,13 +94,13 @@ void RequireJsonContentType(const httplib::Request& req) {
   if (req.body.empty() || !req.has_header("Content-Type")) return;
   const std::string type = MediaType(req.get_header_value("Content-Type"));
   if (type != "application/json")
-    throw HttpError(415, "Content-Type: \"" + type + "\" is not supported; send application/json");
+    throw Error(ErrorCode::kUnsupportedMediaType, "Content-Type: \"" + type + "\" is not supported; send application/json");
 }
 
 // The JSON document in the body of a POST.
 json JsonBody(const httplib::Request& req) {
   RequireJsonContentType(req);
-  if (Trim(req.body).empty()) throw HttpError(400, "request body: expected a JSON document");
+  if (Trim(req.body).empty()) throw Error(ErrorCode::kInvalidArgument, "request body: expected a JSON document");
   return ParseJson(req.body, "request body");
 }
 

@@ -5,7 +5,6 @@
 #include <httplib.h>
 
 #include <cstdint>
-#include <initializer_list>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -24,7 +23,8 @@ std::optional<double> ParseDouble(const std::string& s);  // finite only
 // The query string of one route: only the named parameters, each at most once.
 class QueryParams {
  public:
-  QueryParams(const httplib::Request& req, std::initializer_list<std::string_view> allowed);
+  // Throws Error(kInvalidArgument) for a parameter not `allowed` or given twice.
+  QueryParams(const httplib::Request& req, const std::vector<std::string>& allowed);
   std::optional<std::string> Get(const std::string& key) const;
   int Int(const std::string& key, int fallback, int lo, int hi) const;
   std::optional<double> Number(const std::string& key) const;

@@ -25,7 +25,9 @@ TEST(Error, OneTableForHttpAndExitCodes) {
   const Row rows[] = {{ErrorCode::kInvalidArgument, 400, 2},   {ErrorCode::kNotFound, 404, 2},
                       {ErrorCode::kFailedPrecondition, 409, 3}, {ErrorCode::kResourceExhausted, 429, 4},
                       {ErrorCode::kUnavailable, 503, 5},        {ErrorCode::kDeadlineExceeded, 504, 7},
-                      {ErrorCode::kUnsupportedVersion, 502, 6}, {ErrorCode::kInternal, 500, 1}};
+                      {ErrorCode::kUnsupportedVersion, 502, 6}, {ErrorCode::kInternal, 500, 1},
+                      {ErrorCode::kUnauthenticated, 401, 2},    {ErrorCode::kMethodNotAllowed, 405, 2},
+                      {ErrorCode::kUnsupportedMediaType, 415, 2}};
   EXPECT_EQ(std::size(rows), std::size(kErrorCodes));
   for (const auto& r : rows) {
     EXPECT_EQ(HttpStatus(r.code), r.http) << ToString(r.code);

@@ -213,3 +213,10 @@ TEST(Convert, ACountOrFlagThatIsNotOneIsRefused) {
   }
   EXPECT_EQ(ed::ResultFromMsg(ResultWith("physics_steps", 0x1p53)).physics_steps, 1LL << 53);
 }
+
+// Every error code travels over DDS and back as itself, so a refusal maps onto the same exit
+// code and HTTP status in every service.
+TEST(Convert, EveryErrorCodeTravelsAsItself) {
+  for (ErrorCode c : evogait::kErrorCodes) EXPECT_EQ(ed::FromMsg(ed::ToMsg(c)), c) << evogait::ToString(c);
+  EXPECT_EQ(ed::FromMsg(msg::ERROR_NONE), ErrorCode::kInternal);  // a refusal without a code
+}

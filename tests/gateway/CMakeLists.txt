@@ -1,5 +1,5 @@
 evogait_add_test(gateway_tests
-  SOURCES local_farm_test.cpp api_test.cpp web_bundle_test.cpp query_test.cpp
+  SOURCES local_farm_test.cpp api_test.cpp web_bundle_test.cpp query_test.cpp router_test.cpp
   LIBS evogait_gateway_local PkgConfig::HTTPLIB SQLite::SQLite3)
 target_include_directories(gateway_tests PRIVATE ${EVOGAIT_SOURCE_DIR}/tests/store)
 target_compile_definitions(gateway_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")

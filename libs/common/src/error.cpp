@@ -23,6 +23,12 @@ std::string_view ToString(ErrorCode code) {
       return "unsupported_version";
     case ErrorCode::kInternal:
       return "internal";
+    case ErrorCode::kUnauthenticated:
+      return "unauthenticated";
+    case ErrorCode::kMethodNotAllowed:
+      return "method_not_allowed";
+    case ErrorCode::kUnsupportedMediaType:
+      return "unsupported_media_type";
   }
   return "internal";
 }
@@ -45,6 +51,12 @@ int HttpStatus(ErrorCode code) {
       return 502;
     case ErrorCode::kInternal:
       return 500;
+    case ErrorCode::kUnauthenticated:
+      return 401;
+    case ErrorCode::kMethodNotAllowed:
+      return 405;
+    case ErrorCode::kUnsupportedMediaType:
+      return 415;
   }
   return 500;
 }
@@ -53,6 +65,9 @@ int ExitCode(ErrorCode code) {
   switch (code) {
     case ErrorCode::kInvalidArgument:
     case ErrorCode::kNotFound:
+    case ErrorCode::kUnauthenticated:
+    case ErrorCode::kMethodNotAllowed:
+    case ErrorCode::kUnsupportedMediaType:
       return 2;
     case ErrorCode::kFailedPrecondition:
       return 3;

@@ -213,6 +213,12 @@ msg::ErrorCode ToMsg(ErrorCode code) {
       return msg::ERROR_UNSUPPORTED_VERSION;
     case ErrorCode::kInternal:
       return msg::ERROR_INTERNAL;
+    case ErrorCode::kUnauthenticated:
+      return msg::ERROR_UNAUTHENTICATED;
+    case ErrorCode::kMethodNotAllowed:
+      return msg::ERROR_METHOD_NOT_ALLOWED;
+    case ErrorCode::kUnsupportedMediaType:
+      return msg::ERROR_UNSUPPORTED_MEDIA_TYPE;
   }
   return msg::ERROR_INTERNAL;
 }
@@ -233,6 +239,12 @@ ErrorCode FromMsg(msg::ErrorCode code) {
       return ErrorCode::kDeadlineExceeded;
     case msg::ERROR_UNSUPPORTED_VERSION:
       return ErrorCode::kUnsupportedVersion;
+    case msg::ERROR_UNAUTHENTICATED:
+      return ErrorCode::kUnauthenticated;
+    case msg::ERROR_METHOD_NOT_ALLOWED:
+      return ErrorCode::kMethodNotAllowed;
+    case msg::ERROR_UNSUPPORTED_MEDIA_TYPE:
+      return ErrorCode::kUnsupportedMediaType;
     case msg::ERROR_NONE:
     case msg::ERROR_INTERNAL:
       break;

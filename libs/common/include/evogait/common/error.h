@@ -22,14 +22,17 @@ enum class ErrorCode {
   kDeadlineExceeded,    // no answer within the time allowed
   kUnsupportedVersion,  // a peer speaks another protocol version
   kInternal,            // an external component (SQLite, Bullet, the OS) failed
+  kUnauthenticated,     // the request lacks the credentials it needs (the bearer token)
+  kMethodNotAllowed,    // the resource exists, but not with that method
+  kUnsupportedMediaType,  // a body in a format the receiver does not read
 };
 
 // Every code, in declaration order (for tables and tests).
 inline constexpr ErrorCode kErrorCodes[] = {
     ErrorCode::kInvalidArgument,    ErrorCode::kNotFound,    ErrorCode::kFailedPrecondition,
     ErrorCode::kResourceExhausted,  ErrorCode::kUnavailable, ErrorCode::kDeadlineExceeded,
-    ErrorCode::kUnsupportedVersion,
-    ErrorCode::kInternal};
+    ErrorCode::kUnsupportedVersion, ErrorCode::kInternal,    ErrorCode::kUnauthenticated,
+    ErrorCode::kMethodNotAllowed,   ErrorCode::kUnsupportedMediaType};
 
 std::string_view ToString(ErrorCode code);
 // The one table from an error code to what each boundary reports:
@@ -42,6 +45,9 @@ std::string_view ToString(ErrorCode code);
 //   deadline_exceeded     504   7
 //   unsupported_version   502   6
 //   internal              500   1
+//   unauthenticated       401   2
+//   method_not_allowed    405   2
+//   unsupported_media_type 415  2
 int HttpStatus(ErrorCode code);
 int ExitCode(ErrorCode code);
 
