@@ -23,8 +23,8 @@ sim::TrialOptions Unusual() {
   o.physics.time_step_s = 0.001;
   o.physics.solver_iterations = 37;
   o.physics.body_mass_scale = {1.5, 0.75, 1.0};
-  o.physics.hard_stops = false;
-  o.servo.mode = sim::ServoMode::kExplicit;
+  o.physics.model = sim::PhysicsModel::kStopsOnly;
+  o.servo.model = sim::ServoModel::kIdeal;
   o.servo.velocity_response_s = 0.004;
   o.servo.transport_delay_s = 0.015;
   o.fitness.preset = sim::FitnessPreset::kOriginal;
@@ -42,9 +42,8 @@ TEST(FieldsCdr, EveryMemberLandsInTheGeneratedTypesPlace) {
   EXPECT_EQ(m.physics().time_step_s(), 0.001);
   EXPECT_EQ(m.physics().solver_iterations(), 37);
   EXPECT_EQ(m.physics().body_mass_scale(), (std::vector<double>{1.5, 0.75, 1.0}));
-  EXPECT_FALSE(m.physics().hard_stops());
-  EXPECT_TRUE(m.physics().leg_collisions());
-  EXPECT_EQ(m.servo().mode(), "explicit");
+  EXPECT_EQ(m.physics().model(), "stops-only");
+  EXPECT_EQ(m.servo().model(), "ideal");
   EXPECT_EQ(m.servo().velocity_response_s(), 0.004);
   EXPECT_EQ(m.servo().transport_delay_s(), 0.015);
   EXPECT_EQ(m.fitness().preset(), "original");
@@ -90,8 +89,8 @@ TEST(FieldsCdr, RefusesUnknownNamesAndValuesOutOfBoundsNamingTheField) {
     }
   };
   auto m = ToMsg<msg::TrialOptions>(sim::TrialOptions{});
-  m.servo().mode("pneumatic");
-  expect_refused(m, "trial.servo.mode");
+  m.servo().model("pneumatic");
+  expect_refused(m, "trial.servo.model");
   m = ToMsg<msg::TrialOptions>(sim::TrialOptions{});
   m.physics().time_step_s(0.5);
   expect_refused(m, "trial.physics.time_step_s");

@@ -84,7 +84,7 @@ TEST(BulletWorld, ExplicitServoReachesTheCommandInOneStep) {
   for (double armature : {0.02, 0.5}) {
     ServoOptions servo;
     servo.armature_kg_m2 = armature;
-    ASSERT_EQ(servo.mode, ServoMode::kExplicit);
+    ASSERT_EQ(servo.model, ServoModel::kIdeal);
     const double expected = servo.position_gain_per_s * kHeadOffsetRad;  // 1 mrad/s
     EXPECT_NEAR(HeadYawSpeedAfterOneStep(PhysicsOptions{}, servo), expected, 0.05 * expected)
         << armature;
@@ -109,7 +109,7 @@ TEST(BulletWorld, ConstraintServoIgnoresTheResponseTime) {
   physics.time_step_s = 0.0005;
   auto run = [&](double response_s) {
     ServoOptions rows;
-    rows.mode = ServoMode::kConstraint;
+    rows.model = ServoModel::kConstraint;
     rows.velocity_response_s = response_s;
     bullet::BulletWorld w(*Nao(), physics, rows);
     w.Place(gait::NeutralPosture());
@@ -127,7 +127,7 @@ TEST(BulletWorld, ConstraintServoIgnoresTheResponseTime) {
 // standing posture, and it and the explicit servo both walk the committed gait forwards.
 TEST(BulletWorld, ConstraintServoStandsAndWalks) {
   ServoOptions rows;
-  rows.mode = ServoMode::kConstraint;
+  rows.model = ServoModel::kConstraint;
   rows.armature_kg_m2 = 0.0;
   {
     bullet::BulletWorld w(*Nao(), PhysicsOptions{}, rows);
@@ -145,8 +145,8 @@ TEST(BulletWorld, ConstraintServoStandsAndWalks) {
       w.SetTargets(gait::BlendedTargets(pattern, k / 100.0, 1.0));
       for (int i = 0; i < 5; ++i) w.Step();
     }
-    EXPECT_GT(w.TorsoPose().translation().x(), 0.2) << ToString(servo.mode);
-    EXPECT_GT(w.TorsoPose().translation().z(), 0.25) << ToString(servo.mode);
+    EXPECT_GT(w.TorsoPose().translation().x(), 0.2) << fields::NameOf(kServoModels, servo.model);
+    EXPECT_GT(w.TorsoPose().translation().z(), 0.25) << fields::NameOf(kServoModels, servo.model);
   }
 }
 

@@ -64,7 +64,7 @@ TEST_P(EngineTest, MotorTorqueFallsWithSpeed) {
 TEST_P(EngineTest, HardStopsHoldJointsWithinTheirLimits) {
   auto fold = [&](bool hard_stops) {
     PhysicsOptions p;
-    p.hard_stops = hard_stops;
+    p.model = hard_stops ? PhysicsModel::kCurrent : PhysicsModel::kFreeJoints;
     ServoOptions s;
     s.effort_scale = 0.01;
     auto w = Make(p, s);
@@ -134,7 +134,7 @@ TEST_P(EngineTest, LegsCannotPassThroughEachOther) {
   auto deepest = [&](bool collide) {
     PhysicsOptions p;
     p.gravity_mps2 = 0.0;
-    p.leg_collisions = collide;
+    p.model = collide ? PhysicsModel::kCurrent : PhysicsModel::kStopsOnly;
     auto w = Make(p);
     auto q = gait::NeutralPosture();
     w->Place(q);

@@ -255,7 +255,7 @@ TEST(ExperimentConfig, RobustConditionsMustBeValidTrials) {
   EXPECT_EQ(ErrorOf(j), "");
   j["trial"] = {{"servo", {{"mode", "constraint"}}}};
   j["robust"]["ranges"] = {{"engines", {"bullet", "mujoco"}}};
-  EXPECT_NE(ErrorOf(j).find("in mujoco is not a valid trial: trial.servo.mode"), std::string::npos);
+  EXPECT_NE(ErrorOf(j).find("in mujoco is not a valid trial: trial.servo.model"), std::string::npos);
   j["trial"] = {{"servo", {{"position_gain_per_s", 0.12}}}};
   j["robust"]["ranges"] = {{"servo_gain_spread", 0.5}};
   EXPECT_NE(ErrorOf(j).find("trial.servo.position_gain_per_s"), std::string::npos);

@@ -82,7 +82,7 @@ TEST(Schema, TheOptionsReferenceHasEveryFieldWithItsBounds) {
   EXPECT_EQ(md.find("| `trial.physics.time_step_s` |"), std::string::npos) << "the experiment's table leaves trial.* to its own";
   EXPECT_NE(md.find("| `physics.time_step_s` | number | `0.002` | [1e-05, 0.01] |"), std::string::npos);
   EXPECT_NE(md.find("| `servo.velocity_response_s` |"), std::string::npos);
-  EXPECT_NE(md.find("Given only when the servo mode is \"explicit\"."), std::string::npos);
+  EXPECT_NE(md.find("Given only when the servo model is \"ideal\"."), std::string::npos);
   EXPECT_NE(md.find("| `ga.elitism` | integer | `2` | >= 0 |"), std::string::npos);
   EXPECT_NE(md.find("| `frequency_hz` | 0.1 | 2.5 | 25 |"), std::string::npos);
 }

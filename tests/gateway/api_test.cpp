@@ -845,7 +845,7 @@ TEST_F(GatewayTest, OpenApiTrialOptionsNameEveryField) {
     return k;
   };
   sim::TrialOptions rows;
-  rows.servo.mode = sim::ServoMode::kConstraint;
+  rows.servo.model = sim::ServoModel::kConstraint;
   const json explicit_servo = sim::ToJson(sim::TrialOptions{}),
              constraint_servo = sim::ToJson(rows);
   EXPECT_EQ(keys(schema["properties"]), keys(explicit_servo));

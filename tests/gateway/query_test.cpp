@@ -46,8 +46,8 @@ TEST(Query, ABadEvaluationBodyNamesTheField) {
   EXPECT_EQ(ErrorOf({{"genome", Genome()}, {"trial", {{"duration_s", 61}}}}), "trial.duration_s: at most 60 s per trial");
   EXPECT_EQ(ErrorOf({{"genome", Genome()}, {"record", "yes"}}), "record: expected true or false");
   // The engine given at the top level is checked against the trial's servo like the trial's own.
-  EXPECT_NE(ErrorOf({{"genome", Genome()}, {"engine", "mujoco"}, {"trial", {{"servo", {{"mode", "constraint"}}}}}})
-                .find("trial.servo.mode"),
+  EXPECT_NE(ErrorOf({{"genome", Genome()}, {"engine", "mujoco"}, {"trial", {{"servo", {{"model", "constraint"}}}}}})
+                .find("trial.servo.model"),
             std::string::npos);
 }
 

@@ -60,7 +60,7 @@ TEST(Servo, PastTheNoLoadSpeedOnlyBrakingIsLeft) {
 
 TEST(Servo, OldFlatModelIgnoresSpeedAndScalesWithEffort) {
   ServoOptions s = Servo();
-  s.torque_speed_limit = false;
+  s.model = ServoModel::kConstraintFlat;
   s.effort_scale = 0.5;
   const TorqueRange t = ServoTorqueRange(kLimits, s, 6.0);
   EXPECT_DOUBLE_EQ(t.lower_n_m, -1.5);

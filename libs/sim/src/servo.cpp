@@ -15,7 +15,7 @@ double ServoVelocityCommand(double target_rad, double angle_rad, double gain_per
 
 TorqueRange ServoTorqueRange(const ActuatorLimits& limits, const ServoOptions& servo, double w) {
   const double continuous = limits.effort_n_m * servo.effort_scale;
-  if (!servo.torque_speed_limit || limits.no_load_speed_rad_per_s <= 0.0) return {-continuous, continuous};
+  if (!TorqueSpeedLimit(servo.model) || limits.no_load_speed_rad_per_s <= 0.0) return {-continuous, continuous};
   const double stall = limits.stall_torque_n_m * servo.gearbox_efficiency * servo.effort_scale;
   const double r = w / limits.no_load_speed_rad_per_s;
   TorqueRange t{std::max(-continuous, stall * (-1.0 - r)), std::min(continuous, stall * (1.0 - r))};

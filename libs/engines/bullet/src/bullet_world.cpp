@@ -113,7 +113,7 @@ struct BulletWorld::Impl {
   // The servo torque of body b's joint in the last step.
   double JointTorque(int b) const {
     const auto i = static_cast<std::size_t>(b - 1);
-    if (servo.mode == ServoMode::kExplicit) return torques_n_m[i];
+    if (ModeOf(servo.model) == ServoMode::kExplicit) return torques_n_m[i];
     return double(motors[i]->getAppliedImpulse(0)) / physics.time_step_s;
   }
   void SyncTransforms() {
@@ -211,7 +211,7 @@ void BulletWorld::Impl::Build() {
   body->setLinearDamping(0);
   body->setAngularDamping(0);
   // Self-collision is filtered by groups below: only one leg against the other.
-  body->setHasSelfCollision(physics.leg_collisions);
+  body->setHasSelfCollision(LegCollisions(physics));
   body->setCanSleep(false);
   world.addMultiBody(body.get());
 
@@ -231,7 +231,7 @@ void BulletWorld::Impl::Build() {
     const LegSide side = model.leg_side()[static_cast<std::size_t>(i)];
     int group = kRobotGroup;
     int mask = foot ? kGroundGroup : 0;
-    if (physics.leg_collisions && side != LegSide::kNone && !b.collisions.empty()) {
+    if (LegCollisions(physics) && side != LegSide::kNone && !b.collisions.empty()) {
       group = side == LegSide::kLeft ? kLeftLegGroup : kRightLegGroup;
       mask |= side == LegSide::kLeft ? kRightLegGroup : kLeftLegGroup;
     }
@@ -251,17 +251,17 @@ void BulletWorld::Impl::Build() {
   sub_inertia_kg_m2.resize(bodies.size());
   sub_moment_kg_m.resize(bodies.size());
   sub_mass_kg.resize(bodies.size());
-  if (servo.mode == ServoMode::kConstraint) motors.resize(static_cast<std::size_t>(links));
+  if (ModeOf(servo.model) == ServoMode::kConstraint) motors.resize(static_cast<std::size_t>(links));
   for (int i = 1; i <= links; ++i) {
     const auto& lim = model.limits()[static_cast<std::size_t>(i)];
-    if (servo.mode == ServoMode::kConstraint) {
+    if (ModeOf(servo.model) == ServoMode::kConstraint) {
       const double max_impulse = ServoTorqueRange(lim, servo, 0.0).upper_n_m * physics.time_step_s;
       auto motor = std::make_unique<btMultiBodyJointMotor>(body.get(), i - 1, btScalar(0),
                                                            btScalar(max_impulse));
       world.addMultiBodyConstraint(motor.get());
       motors[static_cast<std::size_t>(i - 1)] = std::move(motor);
     }
-    if (physics.hard_stops) {
+    if (HardStops(physics)) {
       auto stop = std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), i - 1, btScalar(lim.lower_rad),
                                                                     btScalar(lim.upper_rad));
       world.addMultiBodyConstraint(stop.get());
@@ -356,14 +356,14 @@ void BulletWorld::SetTargets(const gait::LegTargets& targets_rad) {
 void BulletWorld::Step() {
   auto& im = *impl_;
   const int links = im.body->getNumLinks();
-  if (im.servo.mode == ServoMode::kExplicit) im.JointInertias();
+  if (ModeOf(im.servo.model) == ServoMode::kExplicit) im.JointInertias();
   for (int i = 0; i < links; ++i) {
     const auto b = static_cast<std::size_t>(i + 1);
     const double q = im.body->getJointPos(i);
     const double w = im.body->getJointVel(i);
     const auto& lim = im.model.limits()[b];
     const double v = ServoVelocityCommand(im.targets[b], q, im.servo.position_gain_per_s, lim);
-    if (im.servo.mode == ServoMode::kExplicit) {
+    if (ModeOf(im.servo.model) == ServoMode::kExplicit) {
       // The torque that reaches the commanded speed within the step (or the servo's response
       // time, if longer) for the joint's own inertia, inside the motor's range, as the MuJoCo
       // engine does.

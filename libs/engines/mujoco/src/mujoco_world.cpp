@@ -140,7 +140,7 @@ class MujocoWorld : public sim::Engine {
  public:
   MujocoWorld(const SimModel& model, const sim::PhysicsOptions& physics, const sim::ServoOptions& servo)
       : model_(model), servo_(servo) {
-    const auto compiled = Compiled(MujocoModelXml(model, physics.leg_collisions));
+    const auto compiled = Compiled(MujocoModelXml(model, sim::LegCollisions(physics)));
     m_ = mj_copyModel(nullptr, compiled.get());
     if (!m_) throw Error(ErrorCode::kInternal, "mujoco: cannot copy the model");
     m_->opt.timestep = physics.time_step_s;
@@ -170,7 +170,7 @@ class MujocoWorld : public sim::Engine {
       m_->geom_friction[3 * g] = physics.foot_friction;
     }
     for (int p = 0; p < m_->npair; ++p) m_->pair_friction[5 * p] = m_->pair_friction[5 * p + 1] = physics.body_friction;
-    if (!physics.hard_stops)
+    if (!sim::HardStops(physics))
       for (int j = 0; j < m_->njnt; ++j) m_->jnt_limited[j] = 0;
     for (int v = 0; v < m_->nv; ++v)
       m_->dof_armature[v] = v < 6 ? 0.0 : servo.armature_kg_m2;  // the motors', not the free base's

@@ -143,8 +143,14 @@ class Reader {
   std::string path_;
 };
 
+// A struct whose JSON form changed may declare, next to its Fields,
+//   nlohmann::json UpgradeJson(const nlohmann::json& j, std::string_view path, const S*);
+// which Read applies first: it turns what older versions wrote into today's form.
 template <class S>
-void Read(const nlohmann::json& j, std::string_view path, S& s) {
+void Read(const nlohmann::json& in, std::string_view path, S& s) {
+  nlohmann::json upgraded;
+  if constexpr (requires(const S* p) { UpgradeJson(in, path, p); }) upgraded = UpgradeJson(in, path, &s);
+  const nlohmann::json& j = upgraded.is_null() ? in : upgraded;
   KeyCollector keys;
   Fields(keys, s);
   RequireKnownKeys(j, path, keys.keys);

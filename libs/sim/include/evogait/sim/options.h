@@ -14,7 +14,16 @@
 
 namespace evogait::sim {
 
+// The physics of the robot's joints and legs, by name: each a combination that was measured and
+// that stored experiments and committed figures use (docs/notes/physics-history.md).
+enum class PhysicsModel {
+  kCurrent,     // joints stop at their URDF limits under any load; one leg collides with the other
+  kStopsOnly,   // hard stops, no collisions between the legs (the physics of early 2026)
+  kFreeJoints,  // neither (the first physics)
+};
+
 struct PhysicsOptions {
+  PhysicsModel model = PhysicsModel::kCurrent;
   double time_step_s = 0.002;       // fixed physics step
   int solver_iterations = 10;       // sequential-impulse iterations per step
   double foot_friction = 0.8;       // Coulomb coefficient sole-ground
@@ -26,10 +35,11 @@ struct PhysicsOptions {
   double push_impulse_n_s = 0.0;       // horizontal impulse on the torso...
   double push_direction_rad = 0.0;     // ...in this world direction (0 = +x)...
   double push_time_s = 0.0;            // ...applied over one control tick at this gait time
-  // Honest-physics switches, on by default; off reproduces the physics before they existed.
-  bool hard_stops = true;      // joints stop at their URDF limits under any load
-  bool leg_collisions = true;  // feet, shins and thighs of one leg collide with the other's
 };
+// What the model says: joints stop at their URDF limits under any load; the feet, shins and
+// thighs of one leg collide with the other's.
+bool HardStops(const PhysicsOptions& p);
+bool LegCollisions(const PhysicsOptions& p);
 
 // How an engine realises the servo law in each physics step (servo.h).
 enum class ServoMode {
@@ -42,8 +52,16 @@ enum class ServoMode {
   // armature_kg_m2 = 0). The MuJoCo engine refuses it.
   kConstraint,
 };
-std::string_view ToString(ServoMode m);
-ServoMode ServoModeFromString(std::string_view s, std::string_view path);
+
+// The servo, by name: the law an engine realises and the motor limits it respects.
+enum class ServoModel {
+  kIdeal,           // the explicit servo, its torque within the DC motor's torque-speed line
+  kConstraint,      // Bullet's motor rows (ServoMode::kConstraint), the same torque-speed line
+  kConstraintFlat,  // Bullet's motor rows with the full effort limit at any speed (the first servo)
+};
+ServoMode ModeOf(ServoModel m);
+// Whether the DC motor's torque-speed line limits the torque (else: the effort limit at any speed).
+bool TorqueSpeedLimit(ServoModel m);
 
 // Joint servos like the Nao's: a position target held between control ticks, and inside every
 // physics step a velocity command gain * (target - angle), capped at the joint's velocity limit,
@@ -52,10 +70,9 @@ ServoMode ServoModeFromString(std::string_view s, std::string_view path);
 struct ServoOptions {
   double control_rate_hz = 100.0;   // how often targets are updated (the Nao's DCM runs 100 Hz)
   double position_gain_per_s = 50.0;
+  ServoModel model = ServoModel::kIdeal;
   double effort_scale = 1.0;        // multiplies every joint's torque limits
-  bool torque_speed_limit = true;   // false: the full effort limit at any speed (the old model)
   double gearbox_efficiency = 0.7;  // share of the motor's stall torque that reaches the joint
-  ServoMode mode = ServoMode::kExplicit;
   // Rotor inertia reflected through the gearbox on every actuated joint (kg·m²), in both
   // engines (docs/concepts/actuators.md "Servos").
   double armature_kg_m2 = 0.02;
@@ -93,7 +110,7 @@ struct FitnessOptions {
 enum class EngineKind { kBullet, kMujoco };
 std::string_view ToString(EngineKind e);
 EngineKind EngineKindFromString(std::string_view s, std::string_view path);
-// Throws kInvalidArgument if the engine cannot realise the servo's mode (MuJoCo has no
+// Throws kInvalidArgument if the engine cannot realise the servo's model (MuJoCo has no
 // constraint servo). Validate calls it; so does the MuJoCo engine, for robust conditions that
 // switch a trial's engine after its options were validated.
 void RequireServoForEngine(EngineKind engine, const ServoOptions& servo);
@@ -129,8 +146,19 @@ FitnessOptions FitnessOptionsFromJson(const nlohmann::json& j, std::string_view 
 nlohmann::json ToJson(const FitnessOptions& o);
 
 // The names of the enumerations, in their JSON form.
-inline constexpr fields::Choices<ServoMode, 2> kServoModes{{{ServoMode::kExplicit, "explicit"},
-                                                            {ServoMode::kConstraint, "constraint"}}};
+inline constexpr fields::Choices<ServoModel, 3> kServoModels{{{ServoModel::kIdeal, "ideal"},
+                                                              {ServoModel::kConstraint, "constraint"},
+                                                              {ServoModel::kConstraintFlat, "constraint-flat"}}};
+inline constexpr fields::Choices<PhysicsModel, 3> kPhysicsModels{{{PhysicsModel::kCurrent, "current"},
+                                                                  {PhysicsModel::kStopsOnly, "stops-only"},
+                                                                  {PhysicsModel::kFreeJoints, "free-joints"}}};
+
+// Options written before the models had names: physics.hard_stops and physics.leg_collisions,
+// servo.mode and servo.torque_speed_limit are read as the model they name (physics.model,
+// servo.model), so that stored experiments and old option files read as they ran. A
+// combination that is no named model is refused (kInvalidArgument), naming the models.
+nlohmann::json UpgradeJson(const nlohmann::json& j, std::string_view path, const PhysicsOptions*);
+nlohmann::json UpgradeJson(const nlohmann::json& j, std::string_view path, const ServoOptions*);
 inline constexpr fields::Choices<FitnessPreset, 3> kFitnessPresets{{{FitnessPreset::kPaper, "paper"},
                                                                      {FitnessPreset::kUpright, "upright"},
                                                                      {FitnessPreset::kOriginal, "original"}}};
@@ -140,6 +168,9 @@ inline constexpr fields::Choices<EngineKind, 2> kEngines{{{EngineKind::kBullet, 
 template <class V>
 void Fields(V& v, PhysicsOptions& o) {
   using fields::Between;
+  v.Enum("model", o.model, kPhysicsModels,
+         "current: joints stop at their URDF limits under any load and one leg collides with the other; stops-only: no "
+         "collisions between the legs; free-joints: neither (the physics before them).");
   v.Number("time_step_s", o.time_step_s, Between(1e-5, 0.01), "The fixed physics step.");
   v.Integer("solver_iterations", o.solver_iterations, Between(1, 1000), "Sequential-impulse iterations per step (Bullet).");
   v.Number("foot_friction", o.foot_friction, Between(0, 10), "Coulomb friction coefficient of sole against ground.");
@@ -151,23 +182,21 @@ void Fields(V& v, PhysicsOptions& o) {
   v.Number("push_impulse_n_s", o.push_impulse_n_s, Between(0, 20), "A horizontal impulse on the torso, over one control tick.");
   v.Number("push_direction_rad", o.push_direction_rad, Between(-7, 7), "The push's world direction (0 = +x).");
   v.Number("push_time_s", o.push_time_s, Between(0, 600), "The gait time of the push.");
-  v.Bool("hard_stops", o.hard_stops, "Joints stop at their URDF limits under any load (false: the physics before hard stops).");
-  v.Bool("leg_collisions", o.leg_collisions, "One leg's feet, shins and thighs collide with the other's (false: the physics before).");
 }
 
 template <class V>
 void Fields(V& v, ServoOptions& o) {
   using fields::Between;
+  v.Enum("model", o.model, kServoModels,
+         "ideal: a joint torque that reaches the commanded speed within the response time, within the DC motor's "
+         "torque-speed line; constraint: Bullet's motor rows (Bullet only); constraint-flat: those rows with the full "
+         "effort limit at any speed (the first servo).");
   v.Number("control_rate_hz", o.control_rate_hz, Between(1, 1000), "How often the joint targets are updated (the Nao's DCM runs at 100 Hz).");
   v.Number("position_gain_per_s", o.position_gain_per_s, Between(0.1, 10000), "Commanded joint speed per radian of position error.");
   v.Number("effort_scale", o.effort_scale, Between(0.01, 100), "Multiplies every joint's torque limits.");
-  v.Bool("torque_speed_limit", o.torque_speed_limit, "The DC motor's torque-speed line limits the torque (false: the full effort limit at any speed).");
   v.Number("gearbox_efficiency", o.gearbox_efficiency, Between(0.05, 1), "Share of the motor's stall torque that reaches the joint.");
-  v.Enum("mode", o.mode, kServoModes,
-         "explicit: a joint torque that reaches the commanded speed within the response time; constraint: Bullet's "
-         "motor rows, the physics before the explicit servo (Bullet only).");
   v.Number("armature_kg_m2", o.armature_kg_m2, Between(0, 1), "Rotor inertia reflected through the gearbox on every actuated joint.");
-  if (v.Only(o.mode == ServoMode::kExplicit, "velocity_response_s", "the servo mode is \"explicit\""))
+  if (v.Only(o.model == ServoModel::kIdeal, "velocity_response_s", "the servo model is \"ideal\""))
     v.Number("velocity_response_s", o.velocity_response_s, Between(0, 1),
              "The explicit servo's response time (0: one physics step, whatever the step).");
   v.Number("transport_delay_s", o.transport_delay_s, Between(0, 0.2),
