@@ -5,7 +5,7 @@
 #   docs/reference/schema.md  the tables and columns that db/migrations/*.sql build, in order
 #   docs/reference/options.md the options, genes and indicators as the code declares them
 #                             (evogait-sim schema --markdown)
-#   idl/evogait_options.idl   the same options as DDS types (evogait-sim schema --idl)
+#   idl/evogait_types.idl   the same options as DDS types (evogait-sim schema --idl)
 #   scripts/update-reference.sh [--check] [BIN_DIR]   (default: build/bin; build it first)
 # --check writes nothing and fails naming each stale page (the test suite runs it).
 # The output depends only on those inputs (no clock, no host name, no absolute path), so the

@@ -4,7 +4,7 @@
 Usage: update_reference.py --root REPO --bin BIN_DIR [--check]
 
 - options.md: `evogait-sim schema --markdown`, the options as the code declares them.
-- idl/evogait_options.idl: `evogait-sim schema --idl`, the same options as DDS types.
+- idl/evogait_types.idl: `evogait-sim schema --idl`, the same options as DDS types.
 
 - cli.md: the --help of every program in BIN_DIR, and of each of its subcommands. The programs
   run with a clean environment and their bare name as argv[0]; the directory above BIN_DIR is
@@ -355,7 +355,7 @@ def main():
     idl = subprocess.run([os.path.join(a.bin, "evogait-sim"), "schema", "--idl"], check=True,
                          capture_output=True, text=True, env={"PATH": "/usr/bin:/bin"}).stdout
     pages = {"cli.md": cli_page(a.bin), "api.md": api_page(a.root), "schema.md": schema_page(a.root),
-             "options.md": options, "../../idl/evogait_options.idl": idl}
+             "options.md": options, "../../idl/evogait_types.idl": idl}
     if a.check:
         stale = []
         for name, text in pages.items():

@@ -9,7 +9,7 @@
 //                      [--rate-hz R] [--output FILE]       (a gait for a real Nao)
 //   evogait-sim schema [--markdown | --idl]   the genes, indicators and options (GET
 //                                     /api/v1/schema), the options reference in Markdown, or the
-//                                     options' DDS IDL (idl/evogait_options.idl)
+//                                     options' DDS IDL (idl/evogait_types.idl)
 // Exit codes (error.h): 0 done, 2 bad input (missing file, malformed JSON, bad value), 1 internal.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -303,7 +303,7 @@ struct SchemaArgs {
 void AddSchema(CLI::App& app, SchemaArgs& a) {
   a.cmd = app.add_subcommand("schema", "print the genes, the indicators and the options' schemas as JSON");
   a.cmd->add_flag("--markdown", a.markdown, "print the options reference in Markdown instead");
-  a.cmd->add_flag("--idl", a.idl, "print the options as DDS IDL (idl/evogait_options.idl) instead")->excludes("--markdown");
+  a.cmd->add_flag("--idl", a.idl, "print the options as DDS IDL (idl/evogait_types.idl) instead")->excludes("--markdown");
 }
 
 int RunSchema(const SchemaArgs& a) {

@@ -7,18 +7,18 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 set(idl "${EVOGAIT_SOURCE_DIR}/idl/evogait.idl")
 # The options' types, generated from the code's declarations (evogait-sim schema --idl) and
 # committed, so that other vendors' tools read the same file; Idl.OptionsAreCurrent checks it.
-set(options_idl "${EVOGAIT_SOURCE_DIR}/idl/evogait_options.idl")
+set(options_idl "${EVOGAIT_SOURCE_DIR}/idl/evogait_types.idl")
 set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/generated")
 set(gen_sources "${gen_dir}/evogait.cxx" "${gen_dir}/evogaitPubSubTypes.cxx"
-                "${gen_dir}/evogait_options.cxx" "${gen_dir}/evogait_optionsPubSubTypes.cxx")
+                "${gen_dir}/evogait_types.cxx" "${gen_dir}/evogait_typesPubSubTypes.cxx")
 set(gen_headers "${gen_dir}/evogait.h" "${gen_dir}/evogaitPubSubTypes.h"
-                "${gen_dir}/evogait_options.h" "${gen_dir}/evogait_optionsPubSubTypes.h")
+                "${gen_dir}/evogait_types.h" "${gen_dir}/evogait_typesPubSubTypes.h")
 add_custom_command(
   OUTPUT ${gen_sources} ${gen_headers}
   COMMAND ${CMAKE_COMMAND} -E make_directory "${gen_dir}"
   COMMAND ${FASTDDSGEN} -replace -d "${gen_dir}" "${idl}" "${options_idl}"
   DEPENDS "${idl}" "${options_idl}"
-  COMMENT "fastddsgen idl/evogait.idl idl/evogait_options.idl"
+  COMMENT "fastddsgen idl/evogait.idl idl/evogait_types.idl"
   VERBATIM)
 
 # Generated code is compiled without our -Werror and included as a system header.

@@ -220,3 +220,25 @@ TEST(Convert, EveryErrorCodeTravelsAsItself) {
   for (ErrorCode c : evogait::kErrorCodes) EXPECT_EQ(ed::FromMsg(ed::ToMsg(c)), c) << evogait::ToString(c);
   EXPECT_EQ(ed::FromMsg(msg::ERROR_NONE), ErrorCode::kInternal);  // a refusal without a code
 }
+
+// The generated GaitGenes holds each gene under its own name, and reads back bit for bit.
+TEST(Convert, TheGenesLandUnderTheirNames) {
+  evogait::gait::Genome g;
+  g.frequency_hz = 0.7;
+  g.hip_pitch_amplitude_deg = 11.5;
+  g.hip_pitch_offset_deg = -20.25;
+  g.knee_pitch_amplitude_deg = 13;
+  g.knee_pitch_phase_rad = -1.25;
+  g.knee_pitch_offset_deg = 30.5;
+  g.ankle_pitch_amplitude_deg = 7.75;
+  g.ankle_pitch_phase_rad = 2.5;
+  g.ankle_pitch_offset_deg = -12;
+  g.swing_amplitude = 42.125;
+  const msg::GaitGenes m = ed::ToMsg(g);
+  EXPECT_EQ(m.frequency_hz(), 0.7);
+  EXPECT_EQ(m.hip_pitch_offset_deg(), -20.25);
+  EXPECT_EQ(m.knee_pitch_phase_rad(), -1.25);
+  EXPECT_EQ(m.ankle_pitch_offset_deg(), -12);
+  EXPECT_EQ(m.swing_amplitude(), 42.125);
+  EXPECT_EQ(evogait::gait::ToVector(ed::FromMsg(m)), evogait::gait::ToVector(g));
+}

@@ -1,5 +1,5 @@
 // The options' CDR form (fields_cdr.h) against the types fastddsgen generated from the IDL the
-// same declarations wrote (idl/evogait_options.idl): every member lands where the generated
+// same declarations wrote (idl/evogait_types.idl): every member lands where the generated
 // type has it, and reads back to the same value.
 #include "evogait/dds/fields_cdr.h"
 
@@ -10,7 +10,7 @@
 #include "evogait/common/error.h"
 #include "evogait/sim/conditions.h"
 #include "evogait/sim/options.h"
-#include "evogait_options.h"
+#include "evogait_types.h"
 
 namespace evogait::dds {
 namespace {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "evogait/common/error.h"
+#include "evogait/gait/genome.h"
 #include "evogait/sim/indicator_table.h"
 #include "temp_dir.h"
 
@@ -54,6 +55,23 @@ TEST(Store, MigratesFromEmpty) {
                            "('experiments','generations','evaluations')"),
             3);
   EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM pragma_journal_mode WHERE journal_mode='wal'"), 1);
+}
+
+// The migrations give the evaluations table one column per declared gene, under its name, and
+// the store names its gene columns after the same declaration.
+TEST(Store, HasAColumnPerDeclaredGene) {
+  TempDir dir;
+  const auto path = dir.File("g.sqlite");
+  auto store = Store::Open(path);
+  ASSERT_EQ(GeneColumns().size(), evogait::gait::GeneSpecs().size());
+  for (std::size_t i = 0; i < GeneColumns().size(); ++i) {
+    const std::string name(evogait::gait::GeneSpecs()[i].key);
+    EXPECT_EQ(GeneColumns()[i], name);
+    EXPECT_EQ(QueryInt(path, "SELECT COUNT(*) FROM pragma_table_info('evaluations') WHERE name = '" + name +
+                                 "' AND type = 'REAL' AND \"notnull\" = 1"),
+              1)
+        << name;
+  }
 }
 
 // A database left at every earlier version migrates to the latest and keeps its rows.

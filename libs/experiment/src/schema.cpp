@@ -102,11 +102,19 @@ std::string OptionsReference() {
 std::string OptionsIdl() {
   std::string out;
   out.append("// Generated from the code's declarations by `evogait-sim schema --idl`\n");
-  out.append("// (scripts/update-reference.sh); do not edit. The trial and robust options as an\n");
-  out.append("// evaluation request carries them (idl/evogait.idl), one member per field of\n");
-  out.append("// docs/reference/options.md, in the order the code declares them.\n");
-  out.append("#ifndef EVOGAIT_OPTIONS_IDL\n#define EVOGAIT_OPTIONS_IDL\n");
+  out.append("// (scripts/update-reference.sh); do not edit. The genes, and the trial and robust\n");
+  out.append("// options as an evaluation request carries them (idl/evogait.idl), one member per\n");
+  out.append("// gene and per field of docs/reference/options.md, in the order the code declares them.\n");
+  out.append("#ifndef EVOGAIT_TYPES_IDL\n#define EVOGAIT_TYPES_IDL\n");
   out.append("module evogait {\nmodule msg {\n\n");
+  out.append("  // The genes of the gait model (docs/concepts/gait-model.md), at full double precision.\n");
+  out.append("  struct GaitGenes {\n");
+  for (const auto& g : gait::GeneSpecs()) {
+    out.append("    double ").append(g.key).append(";  // ").append(g.meaning).append(" Allowed: [");
+    out.append(FormatNumber(g.min)).append(", ").append(FormatNumber(g.max)).append("], ");
+    out.append(std::to_string(g.levels)).append(" levels").append(g.periodic ? " (periodic)" : "").append(".\n");
+  }
+  out.append("  };\n\n");
   out.append(fields::Idl(sim::TrialOptions{}, "TrialOptions"));
   out.append(fields::Idl(sim::RobustOptions{}, "RobustOptions"));
   out.append("};\n};\n#endif\n");

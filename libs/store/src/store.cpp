@@ -1,5 +1,7 @@
 #include "evogait/store/store.h"
 
+#include "evogait/gait/genome.h"
+
 #include <sqlite3.h>
 
 #include <filesystem>
@@ -181,12 +183,16 @@ std::string OrderColumn(const std::string& c) {
 
 }  // namespace
 
+// The genes' columns are named as the genes are declared (gait::GeneSpecs); the migrations
+// create them, and a test checks the two agree.
+static_assert(kGenes == gait::kGeneCount, "a stored row holds every gene");
+
 const std::array<std::string_view, kGenes>& GeneColumns() {
-  static const std::array<std::string_view, kGenes> c = {
-      "frequency_hz",          "hip_pitch_amplitude_deg",  "hip_pitch_offset_deg",
-      "knee_pitch_amplitude_deg", "knee_pitch_phase_rad",  "knee_pitch_offset_deg",
-      "ankle_pitch_amplitude_deg", "ankle_pitch_phase_rad", "ankle_pitch_offset_deg",
-      "swing_amplitude"};
+  static const std::array<std::string_view, kGenes> c = [] {
+    std::array<std::string_view, kGenes> out{};
+    for (std::size_t i = 0; i < kGenes; ++i) out[i] = gait::GeneSpecs()[i].key;
+    return out;
+  }();
   return c;
 }
 

@@ -18,7 +18,7 @@ nlohmann::json SchemaDocument();
 // The options reference in Markdown: one table per document users write.
 std::string OptionsReference();
 
-// idl/evogait_options.idl: the trial and robust options as the DDS evaluation request carries
+// idl/evogait_types.idl: the trial and robust options as the DDS evaluation request carries
 // them, one member per declared field (fields_idl.h); `evogait-sim schema --idl` writes it.
 std::string OptionsIdl();
 

@@ -12,8 +12,10 @@
 
 namespace evogait::dds {
 
-// The ten genes into and out of any message with one accessor per gene under its Table I
-// name (msg::GaitGenes, evogait_msgs::msg::dds_::GaitCommand_).
+// The ten genes into and out of a message with one accessor per gene under its Table I name:
+// the ROS 2 message of the live robot (evogait_msgs::msg::dds_::GaitCommand_, whose .msg file is
+// the interface ROS users build against). msg::GaitGenes is generated from the genes'
+// declaration and converted by ToMsg/FromMsg below.
 template <class M>
 void GenesToFields(const gait::Genome& g, M& m) {
   m.frequency_hz(g.frequency_hz);
@@ -46,7 +48,7 @@ gait::Genome GenesFromFields(const M& m) {
 msg::GaitGenes ToMsg(const gait::Genome& g);
 gait::Genome FromMsg(const msg::GaitGenes& m);
 
-// The options as their generated messages (idl/evogait_options.idl), field for field.
+// The options as their generated messages (idl/evogait_types.idl), field for field.
 msg::TrialOptions ToMsg(const sim::TrialOptions& o);
 msg::RobustOptions ToMsg(const sim::RobustOptions& o);
 

@@ -1,7 +1,7 @@
 // The CDR encoding of a field declaration (fields.h), member for member as fields::Idl writes
 // its IDL: the same declaration walked in the same order, so the generated message type and the
 // struct it stands for can never disagree on a member's place or type.
-//   ToMsg<M>(s)          the generated message M (idl/evogait_options.idl) holding s
+//   ToMsg<M>(s)          the generated message M (idl/evogait_types.idl) holding s
 //   FromMsg(m, path, s)  s read back from m: enumeration names checked, then every bound;
 //                        throws Error(kInvalidArgument) naming the field by its path
 #pragma once
