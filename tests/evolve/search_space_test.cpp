@@ -163,7 +163,9 @@ TEST(SearchSpaceTest, ValidationNamesTheDimension) {
   ExpectInvalid(s, "frequency_hz.fixed");
 
   s = MixedSpace();
-  s.dims[1].fixed = kPi;  // a periodic fixed value must lie in [min, max)
+  s.dims[1].fixed = kPi + 2.0;  // a fixed phase is any angle, set as given...
+  EXPECT_NO_THROW(s.Validate());
+  s.dims[1].fixed = std::nan("");  // ...but a number
   ExpectInvalid(s, "phase_rad.fixed");
 
   s = MixedSpace();

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -137,6 +140,33 @@ TEST(ExperimentConfig, SearchSpaceAndPlannedEvaluations) {
   EXPECT_EQ(PlannedEvaluations(ExperimentConfigFromJson(j)), 100);  // swing amplitude levels
   j["algorithm"] = "ga";
   EXPECT_EQ(PlannedEvaluations(ExperimentConfigFromJson(j)), 200);
+}
+
+// The search treats every phase with period 2 pi: the knee phase's dimension spans one period
+// (its Table I range spans two), so phi and phi + 2 pi, the same gait, are one point of the
+// space, and a crossover of two nearby angles given a period apart stays near them.
+TEST(ExperimentConfig, PhasesAreSearchedWithPeriodTwoPi) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  auto j = Demo();
+  j["fixed_genes"] = nlohmann::json::object();
+  const auto space = MakeSearchSpace(ExperimentConfigFromJson(j));
+  for (std::size_t d : {std::size_t{4}, std::size_t{7}}) {
+    SCOPED_TRACE(space.dims[d].name);
+    ASSERT_TRUE(space.dims[d].periodic);
+    EXPECT_DOUBLE_EQ(space.dims[d].max - space.dims[d].min, two_pi);
+  }
+  evolve::Point a = space.Clamp(std::vector<double>(gait::kGeneCount, 0.0));
+  evolve::Point b = a;
+  a[4] = -0.1;
+  b[4] = -0.1 + two_pi;  // the same knee phase, written in the other period
+  EXPECT_NEAR(space.Clamp(b)[4], space.Clamp(a)[4], 1e-12);
+  EXPECT_NEAR(space.ToUnit(space.Clamp(b))[4], space.ToUnit(space.Clamp(a))[4], 1e-12);
+  // -0.1 and 0.1 + 2 pi, 0.2 rad apart as angles, are 0.2 / 2 pi apart in the unit interval,
+  // where the GA's blend and CMA-ES's mean work; with the two-period span they were half of it
+  // apart, and a blend of them anywhere in between.
+  b[4] = 0.1 + two_pi;
+  const double ua = space.ToUnit(space.Clamp(a))[4], ub = space.ToUnit(space.Clamp(b))[4];
+  EXPECT_NEAR(std::fabs(ua - ub), 0.2 / two_pi, 1e-9);
 }
 
 // The frequency is searched in the experiment's range (0.5-2 Hz by default), with grid levels

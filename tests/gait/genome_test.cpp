@@ -88,6 +88,39 @@ TEST(Genome, ValidationNamesTheField) {
   EXPECT_EQ(ErrorOf(nlohmann::json::array()), "document: expected a JSON object");
 }
 
+// A phase's grid spans one period: its levels are distinct angles, even for the knee, whose
+// Table I range [-2 pi, 2 pi] spans two (12 levels 30 degrees apart, not 6 angles twice), and
+// phi and phi + 2 pi, the same gait, snap to the same level.
+TEST(Genome, PhaseLevelsAreDistinctAngles) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  for (const auto& spec : GeneSpecs()) {
+    if (!spec.periodic) continue;
+    SCOPED_TRACE(std::string(spec.key));
+    EXPECT_DOUBLE_EQ(spec.SearchMax() - spec.SearchMin(), two_pi);
+    EXPECT_GE(spec.SearchMin(), spec.min);
+    EXPECT_LE(spec.SearchMax(), spec.max);
+    for (int a = 0; a < spec.levels; ++a)
+      for (int b = a + 1; b < spec.levels; ++b) {
+        const double d = std::remainder(spec.Level(a) - spec.Level(b), two_pi);
+        EXPECT_GT(std::fabs(d), 1e-9) << "levels " << a << " and " << b << " are the same angle";
+      }
+    for (int k = 0; k < spec.levels; ++k) {
+      const double phi = spec.Level(k);
+      EXPECT_EQ(spec.NearestLevel(phi), k);
+      if (phi + two_pi <= spec.max) {
+        EXPECT_EQ(spec.NearestLevel(phi + two_pi), k);
+      }
+      if (phi - two_pi >= spec.min) {
+        EXPECT_EQ(spec.NearestLevel(phi - two_pi), k);
+      }
+    }
+  }
+  const auto& knee = GeneSpecs()[4];
+  EXPECT_NEAR(knee.Level(1) - knee.Level(0), std::numbers::pi / 6.0, 1e-12);
+  EXPECT_EQ(knee.NearestLevel(1.0), knee.NearestLevel(1.0 - two_pi));
+  EXPECT_DOUBLE_EQ(knee.SearchMin(), -std::numbers::pi);  // the ankle's period too
+}
+
 // Snapping moves every gene onto a grid level, and a grid genome is unchanged by it.
 TEST(Genome, SnapToLevels) {
   Genome g = GenomeFromJson(Example());

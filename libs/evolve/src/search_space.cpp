@@ -57,8 +57,8 @@ void SearchSpace::Validate() const {
     if (dim.fixed) {
       const double f = *dim.fixed;
       if (!std::isfinite(f)) ThrowInvalid(dim.name + ".fixed: must be finite");
-      const bool inside =
-          dim.periodic ? (f >= dim.min && f < dim.max) : (f >= dim.min && f <= dim.max);
+      // A fixed phase is any angle: it is set as given, never searched.
+      const bool inside = dim.periodic || (f >= dim.min && f <= dim.max);
       if (!inside) {
         ThrowInvalid(dim.name + ".fixed: " + FormatNumber(f) + " is outside [" +
                      FormatNumber(dim.min) + ", " + FormatNumber(dim.max) +

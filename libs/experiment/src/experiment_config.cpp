@@ -251,8 +251,8 @@ evolve::SearchSpace MakeSearchSpace(const ExperimentConfig& c) {
   for (const auto& s : gait::GeneSpecs()) {
     evolve::Dimension d;
     d.name = std::string(s.key);
-    d.min = s.min;
-    d.max = s.max;
+    d.min = s.SearchMin();  // a phase: one period, so that phi and phi + 2 pi are one point
+    d.max = s.SearchMax();
     d.levels = s.levels;
     d.periodic = s.periodic;
     if (d.name == "frequency_hz") {  // the experiment's range, grid levels every 0.1 Hz
@@ -261,7 +261,7 @@ evolve::SearchSpace MakeSearchSpace(const ExperimentConfig& c) {
       d.levels = std::max(2, static_cast<int>(std::lround((d.max - d.min) / 0.1)) + 1);
     }
     auto it = c.fixed_genes.find(d.name);
-    if (it != c.fixed_genes.end()) d.fixed = it->second;
+    if (it != c.fixed_genes.end()) d.fixed = it->second;  // kept as given (a phase: any angle)
     space.dims.push_back(d);
   }
   space.Validate();

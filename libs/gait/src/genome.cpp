@@ -14,15 +14,22 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 }  // namespace
 
+double GeneSpec::SearchMin() const { return periodic ? 0.5 * (min + max) - kPi : min; }
+double GeneSpec::SearchMax() const { return periodic ? 0.5 * (min + max) + kPi : max; }
+
 double GeneSpec::Level(int k) const {
   const int divisions = periodic ? levels : levels - 1;
-  return min + (max - min) * static_cast<double>(k) / static_cast<double>(divisions);
+  return SearchMin() + (SearchMax() - SearchMin()) * static_cast<double>(k) / static_cast<double>(divisions);
 }
 
 int GeneSpec::NearestLevel(double v) const {
   const int divisions = periodic ? levels : levels - 1;
-  const double clamped = std::clamp(v, min, max);
-  const double pos = (clamped - min) / (max - min) * static_cast<double>(divisions);
+  double clamped = std::clamp(v, min, max);
+  if (periodic) {  // into the searched period: the same angle
+    clamped = SearchMin() + std::fmod(clamped - SearchMin(), 2.0 * kPi);
+    if (clamped < SearchMin()) clamped += 2.0 * kPi;
+  }
+  const double pos = (clamped - SearchMin()) / (SearchMax() - SearchMin()) * static_cast<double>(divisions);
   int k = static_cast<int>(std::lround(pos));
   if (periodic && k == levels) k = 0;  // max is the same phase as min
   return std::clamp(k, 0, levels - 1);

@@ -38,7 +38,7 @@ struct Dimension {
   double max = 1.0;
   int levels = 2;               // number of grid values (>= 2)
   bool periodic = false;        // a phase: max is the same as min, the grid excludes max
-  std::optional<double> fixed;  // if set, the gene never changes
+  std::optional<double> fixed;  // if set, the gene never changes (a periodic one: any angle)
 };
 
 struct SearchSpace {

@@ -38,13 +38,21 @@ struct GeneSpec {
   double min;
   double max;
   int levels;     // number of discrete values of the paper's grid
-  bool periodic;  // a phase: max is the same angle as min, so the grid excludes it
+  // A phase: the gait is the same at v and v + 2π. The genome accepts [min, max] (the knee's
+  // Table I range spans two periods), but the search and the grid span one period centred in
+  // it, [mid - π, mid + π), so that no two grid levels are the same angle.
+  bool periodic;
   std::string_view meaning;     // one sentence, with the unit
   double Genome::* field;       // the gene in the struct
+  // The searched span: [min, max], or one period [mid - π, mid + π) for a phase.
+  double SearchMin() const;
+  double SearchMax() const;
   // The k-th grid value, k in [0, levels). Non-periodic genes include both ends:
-  // min + k (max - min) / (levels - 1); periodic genes exclude max: min + k (max - min) / levels.
+  // min + k (max - min) / (levels - 1); periodic genes span one period:
+  // SearchMin() + k 2π / levels.
   double Level(int k) const;
-  // Index of the grid value nearest to v (v is clamped to [min, max] first).
+  // Index of the grid value nearest to v (v is clamped to [min, max] first; a phase is wrapped
+  // into its period).
   int NearestLevel(double v) const;
 };
 
