@@ -12,6 +12,7 @@ endfunction()
 find_package(benchmark REQUIRED)
 evogait_add_bench(trial_bench LIBS evogait_engines evogait_engine_bullet benchmark::benchmark)
 evogait_add_bench(speed_bench LIBS evogait_engines CLI11::CLI11)
+evogait_add_bench(step_response LIBS evogait_engines CLI11::CLI11)
 evogait_add_bench(learning_bench LIBS evogait_local_evaluator CLI11::CLI11)
 evogait_add_bench(store_bench LIBS evogait_store CLI11::CLI11)
 

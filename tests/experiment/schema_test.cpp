@@ -70,10 +70,22 @@ TEST(Schema, TheDefaultsAreTheCodes) {
 // the document of all defaults reads, and writes back as itself.
 TEST(Schema, EveryDescribedFieldReadsAndItsDefaultsWriteBack) {
   const json doc = ex::SchemaDocument();
-  const json trial = DefaultsOf(doc["schemas"]["TrialOptions"]);
+  json trial = DefaultsOf(doc["schemas"]["TrialOptions"]);
+  // The nao-dc servo's fields exist only with that model: the defaults read with it, and
+  // without them under the default model.
+  json dc = trial;
+  dc["servo"]["model"] = "nao-dc";
+  dc["servo"].erase("armature_kg_m2");
+  dc["servo"].erase("velocity_response_s");
+  EXPECT_EQ(sim::ToJson(sim::TrialOptionsFromJson(dc)), dc);
+  for (const auto& [key, field] : doc["schemas"]["TrialOptions"]["properties"]["servo"]["properties"].items())
+    if (field.value("description", "").find("only when the servo model is \"nao-dc\"") != std::string::npos)
+      trial["servo"].erase(key);
   EXPECT_EQ(sim::ToJson(sim::TrialOptionsFromJson(trial)), trial);
   json experiment = DefaultsOf(doc["schemas"]["ExperimentConfig"]);
   experiment["trial"].erase("fitness");  // the fitness section is written at the top level
+  for (const auto& [key, value] : dc["servo"].items())
+    if (!trial["servo"].contains(key)) experiment["trial"]["servo"].erase(key);  // nao-dc's own
   EXPECT_EQ(ex::ToJson(ex::ExperimentConfigFromJson(experiment)), experiment);
 }
 

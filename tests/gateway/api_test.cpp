@@ -851,7 +851,11 @@ TEST_F(GatewayTest, OpenApiTrialOptionsNameEveryField) {
   EXPECT_EQ(keys(schema["properties"]), keys(explicit_servo));
   EXPECT_EQ(keys(schema["properties"]["physics"]["properties"]), keys(explicit_servo["physics"]));
   std::set<std::string> servo = keys(explicit_servo["servo"]);
+  sim::TrialOptions dc;
+  dc.servo.model = sim::ServoModel::kNaoDc;
+  for (const auto& k : keys(sim::ToJson(dc)["servo"])) servo.insert(k);  // the nao-dc model's own fields
   EXPECT_TRUE(servo.count("velocity_response_s"));
+  EXPECT_TRUE(servo.count("backlash_deg"));
   EXPECT_FALSE(constraint_servo["servo"].contains("velocity_response_s"));
   EXPECT_EQ(keys(schema["properties"]["servo"]["properties"]), servo);
 }

@@ -20,6 +20,14 @@ TEST(NaoMotors, JointSideFiguresMatchThePublishedOnes) {
   EXPECT_NEAR(knee->StallTorqueNm(), 7.78, 0.02);
 }
 
+// The rotor's inertia seen at the joint, N² J (docs/notes/actuator-sources.md §6a: 0.0162 kg·m²
+// at 201.3, 0.0068 at 130.85), from the rotor's 4.0e-7 kg·m².
+TEST(NaoMotors, ReflectedRotorInertiaIsNSquaredJ) {
+  EXPECT_NEAR(NaoJointDrive("LHipRoll")->ReflectedInertiaKgM2(), 0.0162, 0.0001);
+  EXPECT_NEAR(NaoJointDrive("RKneePitch")->ReflectedInertiaKgM2(), 0.0068, 0.0001);
+  EXPECT_NEAR(NaoJointDrive("HeadYaw")->ReflectedInertiaKgM2(), 0.87e-7 * 150.27 * 150.27, 1e-9);
+}
+
 TEST(NaoMotors, EveryMovingJointOfTheUrdfHasADriveWhoseSpeedBoundsItsLimit) {
   const RobotModel m = RobotModel::LoadFile(DefaultUrdfPath());
   int revolute = 0;

@@ -12,6 +12,10 @@ double JointDrive::NoLoadSpeedRadPerS() const {
 
 double JointDrive::StallTorqueNm() const { return motor.stall_torque_mn_m * 1e-3 * reduction_ratio; }
 
+double JointDrive::ReflectedInertiaKgM2() const {
+  return motor.rotor_inertia_kg_m2 * reduction_ratio * reduction_ratio;
+}
+
 std::optional<JointDrive> NaoJointDrive(std::string_view joint_name) {
   // Joint names without the L/R prefix (Head* have none).
   static constexpr std::array<std::pair<std::string_view, JointDrive>, 14> kDrives = {{

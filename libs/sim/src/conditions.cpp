@@ -95,6 +95,7 @@ TrialOptions Apply(const TrialOptions& base, const Condition& c) {
   o.physics.push_time_s = c.push_time_s;
   o.physics.slope_deg = c.slope_deg;
   o.servo.position_gain_per_s = base.servo.position_gain_per_s * c.servo_gain_scale;
+  o.servo.board_gain_per_rad = base.servo.board_gain_per_rad * c.servo_gain_scale;  // nao-dc's gain
   // The control period must stay a whole number of steps (10 ms at 1 or 2 ms).
   return o;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "evogait/common/error.h"
+#include "evogait/gait/cpg.h"
 #include "evogait/common/fields_json.h"
 #include "evogait/common/json_fields.h"
 
@@ -17,7 +18,9 @@ EngineKind EngineKindFromString(std::string_view s, std::string_view path) { ret
 bool HardStops(const PhysicsOptions& p) { return p.model != PhysicsModel::kFreeJoints; }
 bool LegCollisions(const PhysicsOptions& p) { return p.model == PhysicsModel::kCurrent; }
 
-ServoMode ModeOf(ServoModel m) { return m == ServoModel::kIdeal ? ServoMode::kExplicit : ServoMode::kConstraint; }
+ServoMode ModeOf(ServoModel m) {
+  return m == ServoModel::kConstraint || m == ServoModel::kConstraintFlat ? ServoMode::kConstraint : ServoMode::kExplicit;
+}
 bool TorqueSpeedLimit(ServoModel m) { return m != ServoModel::kConstraintFlat; }
 
 void RequireServoForEngine(EngineKind engine, const ServoOptions& servo) {
@@ -80,6 +83,9 @@ nlohmann::json UpgradeJson(const nlohmann::json& in, std::string_view path, cons
 void Validate(const TrialOptions& o) {
   fields::Check(o, "trial");
   RequireServoForEngine(o.engine, o.servo);
+  if (!o.servo.calibration_offsets_deg.empty() && o.servo.calibration_offsets_deg.size() != gait::kLegJointCount)
+    ThrowInvalid("trial.servo.calibration_offsets_deg: " + std::to_string(o.servo.calibration_offsets_deg.size()) +
+                 " values; give one per leg joint (" + std::to_string(gait::kLegJointCount) + ") or none");
   if (1.0 / o.servo.control_rate_hz < o.physics.time_step_s * (1.0 - 1e-9))
     ThrowInvalid("trial.servo.control_rate_hz: the control period is shorter than the physics step");
 }

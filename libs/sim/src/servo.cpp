@@ -1,6 +1,10 @@
 #include "evogait/sim/servo.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "evogait/gait/cpg.h"
 
 namespace evogait::sim {
 
@@ -35,6 +39,55 @@ double ExplicitServoTorque(double inertia, double w, double command, const Torqu
                            const ServoOptions& servo, double time_step_s) {
   const double response_s = std::max(time_step_s, servo.velocity_response_s);
   return std::clamp(inertia * (command - w) / response_s, range.lower_n_m, range.upper_n_m);
+}
+
+double JointArmature(const ActuatorLimits& limits, const ServoOptions& servo) {
+  if (servo.model == ServoModel::kNaoDc) return limits.reflected_inertia_kg_m2 * servo.rotor_inertia_scale;
+  return servo.armature_kg_m2;
+}
+
+DcJointServo::DcJointServo(const ActuatorLimits& limits, const ServoOptions& servo, double offset_rad)
+    : stall_n_m_(limits.stall_torque_n_m * servo.effort_scale),
+      no_load_rad_per_s_(limits.no_load_speed_rad_per_s),
+      gain_per_rad_(servo.board_gain_per_rad),
+      stiffness_(servo.stiffness),
+      supply_(servo.supply_ratio),
+      efficiency_(servo.gearbox_efficiency),
+      half_play_rad_(0.5 * servo.backlash_deg * std::numbers::pi / 180.0),
+      coulomb_n_m_(servo.coulomb_friction_n_m),
+      viscous_n_m_s_(servo.viscous_friction_n_m_s),
+      encoder_step_rad_(servo.encoder_bits > 0 ? 2.0 * std::numbers::pi / std::ldexp(1.0, servo.encoder_bits) : 0.0),
+      offset_rad_(offset_rad) {}
+
+double DcJointServo::MeasuredAngle(double angle_rad) const {
+  const double q = angle_rad + offset_rad_;
+  return encoder_step_rad_ > 0.0 ? std::round(q / encoder_step_rad_) * encoder_step_rad_ : q;
+}
+
+double DcJointServo::Torque(double target_rad, double angle_rad, double w, double h) {
+  const double duty = std::clamp(gain_per_rad_ * (target_rad - MeasuredAngle(angle_rad)), -1.0, 1.0);
+  // The motor's line at joint speed w: τs at rest and full duty, zero at the free speed.
+  const double free_speed = supply_ * duty * no_load_rad_per_s_;
+  const double back_emf = no_load_rad_per_s_ > 0.0 ? stall_n_m_ / no_load_rad_per_s_ : 0.0;
+  const double cap = stiffness_ * stall_n_m_;
+  const double motor = std::clamp(back_emf * (free_speed - w), -cap, cap);
+  double tau = 0.0;
+  if (half_play_rad_ <= 0.0) {
+    tau = efficiency_ * motor;
+  } else if (gap_rad_ == (motor > 0.0 ? half_play_rad_ : -half_play_rad_)) {
+    tau = efficiency_ * motor;  // in contact on the side it pushes towards
+  } else {
+    // Crossing the play: the motor side runs at its free speed, relative to the joint.
+    gap_rad_ = std::clamp(gap_rad_ + h * (free_speed - w), -half_play_rad_, half_play_rad_);
+  }
+  return tau - coulomb_n_m_ * std::tanh(w / 0.01) - viscous_n_m_s_ * w;
+}
+
+std::vector<double> CalibrationOffsetsRad(const ServoOptions& servo) {
+  std::vector<double> out(gait::kLegJointCount, 0.0);
+  for (std::size_t i = 0; i < out.size() && i < servo.calibration_offsets_deg.size(); ++i)
+    out[i] = servo.calibration_offsets_deg[i] * std::numbers::pi / 180.0;
+  return out;
 }
 
 }  // namespace evogait::sim

@@ -46,7 +46,7 @@ std::shared_ptr<const SimModel> SimModel::FromUrdf(std::string_view urdf_xml, Sc
     }
   }
   m->tree_ = robot::Reduce(m->robot_, actuated, m->held_);
-  m->limits_.assign(m->tree_.bodies.size(), ActuatorLimits{0, 0, 0, 0, 0, 0});
+  m->limits_.assign(m->tree_.bodies.size(), ActuatorLimits{0, 0, 0, 0, 0, 0, 0});
   m->joint_names_.assign(m->tree_.bodies.size(), "");
   for (std::size_t b = 1; b < m->tree_.bodies.size(); ++b) {
     const auto& j = m->robot_.joints()[static_cast<std::size_t>(m->tree_.bodies[b].joint)];
@@ -54,7 +54,7 @@ std::shared_ptr<const SimModel> SimModel::FromUrdf(std::string_view urdf_xml, Sc
     const auto drive = robot::NaoJointDrive(j.name);
     if (!drive) ThrowInvalid("urdf: joint " + j.name + " has no known motor (robot/nao_motors.h)");
     m->limits_[b] = {j.lower_rad, j.upper_rad, j.velocity_limit_rad_per_s, j.effort_limit_n_m,
-                     drive->StallTorqueNm(), drive->NoLoadSpeedRadPerS()};
+                     drive->StallTorqueNm(), drive->NoLoadSpeedRadPerS(), drive->ReflectedInertiaKgM2()};
   }
   for (std::size_t i = 0; i < gait::kLegJointCount; ++i) {
     m->leg_body_[i] = -1;

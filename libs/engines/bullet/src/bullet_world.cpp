@@ -86,6 +86,7 @@ struct BulletWorld::Impl {
   std::vector<Eigen::Isometry3d> com_in_body;  // principal COM frame in each body's frame
   std::vector<double> targets;                 // index = body
   std::vector<double> torques_n_m;  // index = body - 1: kExplicit's torques_n_m of the last step
+  std::vector<DcJointServo> dc;     // index = body - 1: the nao-dc model's joints
   btVector3 torso_force{0, 0, 0};
   // kExplicit's joint-space inertia diagonal, per joint (index = body - 1); scratch per step.
   std::vector<double> joint_inertia_kg_m2;
@@ -206,7 +207,8 @@ void BulletWorld::Impl::Build() {
                         b.parent - 1, ToBt(Eigen::Matrix3d(parent_com_to_this_com.linear().transpose())),
                         ToBt(axis_in_this), ToBt(pivot_in_parent_com), ToBt(pivot_to_com_in_this), true);
   }
-  for (int i = 0; i < links; ++i) body->getLink(i).m_jointArmature = btScalar(servo.armature_kg_m2);
+  for (int i = 0; i < links; ++i)
+    body->getLink(i).m_jointArmature = btScalar(JointArmature(model.limits()[static_cast<std::size_t>(i + 1)], servo));
   body->finalizeMultiDof();
   body->setLinearDamping(0);
   body->setAngularDamping(0);
@@ -248,6 +250,14 @@ void BulletWorld::Impl::Build() {
   targets.assign(bodies.size(), 0.0);
   torques_n_m.assign(static_cast<std::size_t>(links), 0.0);
   joint_inertia_kg_m2.assign(static_cast<std::size_t>(links), 0.0);
+  if (servo.model == ServoModel::kNaoDc) {
+    std::vector<double> offset(bodies.size(), 0.0);  // by body: the leg joints' offsets
+    const auto offsets = CalibrationOffsetsRad(servo);
+    for (std::size_t j = 0; j < gait::kLegJointCount; ++j)
+      if (model.body_of_leg_joint()[j] > 0) offset[static_cast<std::size_t>(model.body_of_leg_joint()[j])] = offsets[j];
+    for (int i = 0; i < links; ++i)
+      dc.emplace_back(model.limits()[static_cast<std::size_t>(i + 1)], servo, offset[static_cast<std::size_t>(i + 1)]);
+  }
   sub_inertia_kg_m2.resize(bodies.size());
   sub_moment_kg_m.resize(bodies.size());
   sub_mass_kg.resize(bodies.size());
@@ -314,7 +324,7 @@ void BulletWorld::Impl::JointInertias() {
         sub_inertia_kg_m2[kb] +
         (mass * p.squaredNorm() - 2.0 * h.dot(p)) * Eigen::Matrix3d::Identity() -
         (mass * p * p.transpose() - h * p.transpose() - p * h.transpose());
-    joint_inertia_kg_m2[kb - 1] = a.dot(ip * a) + servo.armature_kg_m2;
+    joint_inertia_kg_m2[kb - 1] = a.dot(ip * a) + JointArmature(model.limits()[kb], servo);
   }
 }
 
@@ -356,12 +366,18 @@ void BulletWorld::SetTargets(const gait::LegTargets& targets_rad) {
 void BulletWorld::Step() {
   auto& im = *impl_;
   const int links = im.body->getNumLinks();
-  if (ModeOf(im.servo.model) == ServoMode::kExplicit) im.JointInertias();
+  if (im.servo.model == ServoModel::kIdeal) im.JointInertias();
   for (int i = 0; i < links; ++i) {
     const auto b = static_cast<std::size_t>(i + 1);
     const double q = im.body->getJointPos(i);
     const double w = im.body->getJointVel(i);
     const auto& lim = im.model.limits()[b];
+    if (im.servo.model == ServoModel::kNaoDc) {  // the Nao's board, motor and gears (servo.h)
+      const double tau = im.dc[b - 1].Torque(im.targets[b], q, w, im.physics.time_step_s);
+      im.torques_n_m[b - 1] = tau;
+      im.body->addJointTorque(i, btScalar(tau));
+      continue;
+    }
     const double v = ServoVelocityCommand(im.targets[b], q, im.servo.position_gain_per_s, lim);
     if (ModeOf(im.servo.model) == ServoMode::kExplicit) {
       // The torque that reaches the commanded speed within the step (or the servo's response

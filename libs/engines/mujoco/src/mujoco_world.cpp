@@ -172,8 +172,9 @@ class MujocoWorld : public sim::Engine {
     for (int p = 0; p < m_->npair; ++p) m_->pair_friction[5 * p] = m_->pair_friction[5 * p + 1] = physics.body_friction;
     if (!sim::HardStops(physics))
       for (int j = 0; j < m_->njnt; ++j) m_->jnt_limited[j] = 0;
-    for (int v = 0; v < m_->nv; ++v)
-      m_->dof_armature[v] = v < 6 ? 0.0 : servo.armature_kg_m2;  // the motors', not the free base's
+    for (int v = 0; v < m_->nv; ++v) m_->dof_armature[v] = 0.0;  // the free base has no motor
+    for (std::size_t b = 1; b < nbodies; ++b)
+      m_->dof_armature[dof_[b]] = sim::JointArmature(model.limits()[b], servo);
     const int bodies = static_cast<int>(model.tree().bodies.size());
     for (int i = 0; i < bodies; ++i) {
       const double s = static_cast<std::size_t>(i) < physics.body_mass_scale.size() ? physics.body_mass_scale[static_cast<std::size_t>(i)] : 1.0;
@@ -182,9 +183,22 @@ class MujocoWorld : public sim::Engine {
       for (int k = 0; k < 3; ++k) m_->body_inertia[3 * mb + k] *= s;
     }
     for (int a = 0; a < m_->nu; ++a) {
-      const auto range = sim::ServoTorqueRange(model.limits()[static_cast<std::size_t>(a + 1)], servo, 0.0);
+      const auto& lim = model.limits()[static_cast<std::size_t>(a + 1)];
+      auto range = sim::ServoTorqueRange(lim, servo, 0.0);
+      if (servo.model == sim::ServoModel::kNaoDc) {  // its own line limits the torque (servo.h)
+        const double most = lim.stall_torque_n_m * servo.effort_scale + servo.coulomb_friction_n_m +
+                            servo.viscous_friction_n_m_s * 10.0 * lim.no_load_speed_rad_per_s;
+        range = {-most, most};
+      }
       m_->actuator_forcerange[2 * a] = range.lower_n_m;
       m_->actuator_forcerange[2 * a + 1] = range.upper_n_m;
+    }
+    if (servo.model == sim::ServoModel::kNaoDc) {
+      std::vector<double> offset(nbodies, 0.0);  // by body: the leg joints' offsets
+      const auto offsets = sim::CalibrationOffsetsRad(servo);
+      for (std::size_t j = 0; j < gait::kLegJointCount; ++j)
+        if (model.body_of_leg_joint()[j] > 0) offset[static_cast<std::size_t>(model.body_of_leg_joint()[j])] = offsets[j];
+      for (std::size_t b = 1; b < nbodies; ++b) dc_.emplace_back(model.limits()[b], servo, offset[b]);
     }
     d_ = mj_makeData(m_);
     if (!d_) throw Error(ErrorCode::kInternal, "mujoco: cannot make the data");
@@ -227,6 +241,10 @@ class MujocoWorld : public sim::Engine {
     for (int a = 0; a < m_->nu; ++a) {
       const auto b = static_cast<std::size_t>(a + 1);
       const auto& lim = model_.limits()[b];
+      if (servo_.model == sim::ServoModel::kNaoDc) {  // the Nao's board, motor and gears (servo.h)
+        d_->ctrl[a] = dc_[b - 1].Torque(targets_[b], d_->qpos[qpos_[b]], d_->qvel[dof_[b]], m_->opt.timestep);
+        continue;
+      }
       const double v = sim::ServoVelocityCommand(targets_[b], d_->qpos[qpos_[b]], servo_.position_gain_per_s, lim);
       const double w = d_->qvel[dof_[b]];
       const auto range = sim::ServoTorqueRange(lim, servo_, w);
@@ -358,6 +376,7 @@ class MujocoWorld : public sim::Engine {
   mjData* d_ = nullptr;
   std::vector<double> targets_;  // index = body
   std::vector<int> mj_body_, qpos_, dof_;  // index = body
+  std::vector<sim::DcJointServo> dc_;      // index = body - 1: the nao-dc model's joints
   double force_x_ = 0.0, force_y_ = 0.0;
   double time_s_ = 0.0;
   mutable bool kinematics_stale_ = false;

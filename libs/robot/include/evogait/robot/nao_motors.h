@@ -18,6 +18,9 @@ struct DcMotor {
   double no_load_speed_rpm;    // at the nominal supply voltage
   double stall_torque_mn_m;    // at the nominal supply voltage
   double nominal_torque_mn_m;  // continuous (thermal) torque
+  // Rotor plus first gear stage, motor side (docs/notes/actuator-sources.md §1b: the RE-max 17's
+  // from a worked exercise, the RE-max 24's an estimate).
+  double rotor_inertia_kg_m2;
 };
 
 struct JointDrive {
@@ -26,10 +29,12 @@ struct JointDrive {
   // The joint side of the motor, through an ideal gearbox (efficiency 1).
   double NoLoadSpeedRadPerS() const;
   double StallTorqueNm() const;
+  // The rotor's inertia seen at the joint: N² J.
+  double ReflectedInertiaKgM2() const;
 };
 
-inline constexpr DcMotor kReMax24{"Maxon RE-Max 24", 8000.0, 59.5, 12.3};
-inline constexpr DcMotor kReMax17{"Maxon RE-Max 17", 11900.0, 15.1, 3.4};
+inline constexpr DcMotor kReMax24{"Maxon RE-Max 24", 8000.0, 59.5, 12.3, 4.0e-7};
+inline constexpr DcMotor kReMax17{"Maxon RE-Max 17", 11900.0, 15.1, 3.4, 0.87e-7};
 
 // The drive of a joint by its URDF name, or nullopt for a joint without a motor.
 std::optional<JointDrive> NaoJointDrive(std::string_view joint_name);

@@ -58,6 +58,10 @@ enum class ServoModel {
   kIdeal,           // the explicit servo, its torque within the DC motor's torque-speed line
   kConstraint,      // Bullet's motor rows (ServoMode::kConstraint), the same torque-speed line
   kConstraintFlat,  // Bullet's motor rows with the full effort limit at any speed (the first servo)
+  // The Nao's own: its motor board's fixed-gain position loop driving a voltage-limited DC motor
+  // with back-EMF, through a gearbox with play and friction, reading a quantised encoder with a
+  // calibration offset; each motor's rotor inertia (DcJointServo, servo.h).
+  kNaoDc,
 };
 ServoMode ModeOf(ServoModel m);
 // Whether the DC motor's torque-speed line limits the torque (else: the effort limit at any speed).
@@ -87,6 +91,16 @@ struct ServoOptions {
   // From a joint command to the servo acting on it (the DCM's cycle plus the motor board's):
   // targets given at t act from the first step at or after t + delay (delayed_engine.h).
   double transport_delay_s = 0.0;
+  // The "nao-dc" model's (docs/notes/actuator-sources.md §7 gives each value's source and range).
+  double board_gain_per_rad = 8.0;       // PWM duty per radian of measured error (full at 7.2°)
+  double stiffness = 1.0;                // the torque cap, a share of the stall torque
+  double supply_ratio = 1.0;             // supply voltage / nominal
+  double backlash_deg = 1.0;             // the gears' play, joint side, in total
+  double coulomb_friction_n_m = 0.10;    // joint side
+  double viscous_friction_n_m_s = 0.02;  // joint side, beyond the back-EMF
+  int encoder_bits = 12;                 // per turn of the joint; 0: exact
+  double rotor_inertia_scale = 1.0;      // times each motor's N² J
+  std::vector<double> calibration_offsets_deg;  // per leg joint, gait order; empty: none
 };
 
 enum class FitnessPreset {
@@ -146,9 +160,10 @@ FitnessOptions FitnessOptionsFromJson(const nlohmann::json& j, std::string_view 
 nlohmann::json ToJson(const FitnessOptions& o);
 
 // The names of the enumerations, in their JSON form.
-inline constexpr fields::Choices<ServoModel, 3> kServoModels{{{ServoModel::kIdeal, "ideal"},
+inline constexpr fields::Choices<ServoModel, 4> kServoModels{{{ServoModel::kIdeal, "ideal"},
                                                               {ServoModel::kConstraint, "constraint"},
-                                                              {ServoModel::kConstraintFlat, "constraint-flat"}}};
+                                                              {ServoModel::kConstraintFlat, "constraint-flat"},
+                                                              {ServoModel::kNaoDc, "nao-dc"}}};
 inline constexpr fields::Choices<PhysicsModel, 3> kPhysicsModels{{{PhysicsModel::kCurrent, "current"},
                                                                   {PhysicsModel::kStopsOnly, "stops-only"},
                                                                   {PhysicsModel::kFreeJoints, "free-joints"}}};
@@ -190,17 +205,39 @@ void Fields(V& v, ServoOptions& o) {
   v.Enum("model", o.model, kServoModels,
          "ideal: a joint torque that reaches the commanded speed within the response time, within the DC motor's "
          "torque-speed line; constraint: Bullet's motor rows (Bullet only); constraint-flat: those rows with the full "
-         "effort limit at any speed (the first servo).");
+         "effort limit at any speed (the first servo); nao-dc: the Nao's motor board, DC motor, gears and encoder.");
   v.Number("control_rate_hz", o.control_rate_hz, Between(1, 1000), "How often the joint targets are updated (the Nao's DCM runs at 100 Hz).");
   v.Number("position_gain_per_s", o.position_gain_per_s, Between(0.1, 10000), "Commanded joint speed per radian of position error.");
   v.Number("effort_scale", o.effort_scale, Between(0.01, 100), "Multiplies every joint's torque limits.");
   v.Number("gearbox_efficiency", o.gearbox_efficiency, Between(0.05, 1), "Share of the motor's stall torque that reaches the joint.");
-  v.Number("armature_kg_m2", o.armature_kg_m2, Between(0, 1), "Rotor inertia reflected through the gearbox on every actuated joint.");
+  if (v.Only(o.model != ServoModel::kNaoDc, "armature_kg_m2", "the servo model is not \"nao-dc\" (its rotor inertia is each motor's)"))
+    v.Number("armature_kg_m2", o.armature_kg_m2, Between(0, 1), "Rotor inertia reflected through the gearbox on every actuated joint.");
   if (v.Only(o.model == ServoModel::kIdeal, "velocity_response_s", "the servo model is \"ideal\""))
     v.Number("velocity_response_s", o.velocity_response_s, Between(0, 1),
              "The explicit servo's response time (0: one physics step, whatever the step).");
   v.Number("transport_delay_s", o.transport_delay_s, Between(0, 0.2),
            "From a joint command to the servo acting on it (the Nao's DCM cycle plus its motor board's); 0: none.");
+  const bool dc = o.model == ServoModel::kNaoDc;
+  const char* when = "the servo model is \"nao-dc\"";
+  if (v.Only(dc, "board_gain_per_rad", when))
+    v.Number("board_gain_per_rad", o.board_gain_per_rad, Between(0.1, 1000), "nao-dc: the motor board's PWM duty per radian of measured error.");
+  if (v.Only(dc, "stiffness", when))
+    v.Number("stiffness", o.stiffness, Between(0, 1), "nao-dc: the motor torque's cap, a share of its stall torque (NAOqi's stiffness).");
+  if (v.Only(dc, "supply_ratio", when))
+    v.Number("supply_ratio", o.supply_ratio, Between(0.5, 1.5), "nao-dc: the supply voltage over the nominal one.");
+  if (v.Only(dc, "backlash_deg", when))
+    v.Number("backlash_deg", o.backlash_deg, Between(0, 10), "nao-dc: the gears' total play, joint side.");
+  if (v.Only(dc, "coulomb_friction_n_m", when))
+    v.Number("coulomb_friction_n_m", o.coulomb_friction_n_m, Between(0, 2), "nao-dc: the gears' Coulomb friction, joint side.");
+  if (v.Only(dc, "viscous_friction_n_m_s", when))
+    v.Number("viscous_friction_n_m_s", o.viscous_friction_n_m_s, Between(0, 1), "nao-dc: viscous friction beyond the back-EMF, joint side.");
+  if (v.Only(dc, "encoder_bits", when))
+    v.Integer("encoder_bits", o.encoder_bits, Between(0, 24), "nao-dc: the joint encoder's resolution per turn (0: exact).");
+  if (v.Only(dc, "rotor_inertia_scale", when))
+    v.Number("rotor_inertia_scale", o.rotor_inertia_scale, Between(0, 10), "nao-dc: times each motor's rotor inertia through its gearbox.");
+  if (v.Only(dc, "calibration_offsets_deg", when))
+    v.NumberList("calibration_offsets_deg", o.calibration_offsets_deg, fields::List{Between(-10, 10)},
+                 "nao-dc: each leg joint's encoder offset, in the gait's joint order; empty: none.");
 }
 
 template <class V>

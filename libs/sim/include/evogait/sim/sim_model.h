@@ -32,6 +32,7 @@ struct ActuatorLimits {
   // at which the available torque falls to zero.
   double stall_torque_n_m;
   double no_load_speed_rad_per_s;
+  double reflected_inertia_kg_m2;  // the rotor's inertia through the gearbox, N² J
 };
 
 struct Sole {
