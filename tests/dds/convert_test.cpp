@@ -157,7 +157,10 @@ TEST(Convert, AResultCarriesTheTrajectoryAndTheConditions) {
   c.engine = evogait::sim::EngineKind::kMujoco;
   c.solver_iterations = 30;
   c.body_mass_scale = {1.05, 0.95};
-  evogait::sim::Condition own;  // the trial's own engine
+  c.actuator = evogait::sim::ActuatorDraw{};
+  c.actuator->backlash_deg = 1.25;
+  c.actuator->calibration_offsets_deg.assign(12, -0.5);
+  evogait::sim::Condition own;  // the trial's own engine, no nao-dc draw
   r.conditions = {c, own};
   evogait::sim::TrialResult cr;
   cr.fitness = 0.25;
@@ -171,6 +174,9 @@ TEST(Convert, AResultCarriesTheTrajectoryAndTheConditions) {
   ASSERT_EQ(back.conditions.size(), 2u);
   EXPECT_EQ(evogait::sim::ToJson(back.conditions[0]), evogait::sim::ToJson(c));
   EXPECT_FALSE(back.conditions[1].engine.has_value());
+  ASSERT_TRUE(back.conditions[0].actuator.has_value());
+  EXPECT_EQ(back.conditions[0].actuator->backlash_deg, 1.25);
+  EXPECT_FALSE(back.conditions[1].actuator.has_value());
   EXPECT_EQ(back.condition_results[0].fitness, 0.25);
   // A frame with another joint count is another version's.
   m.trajectory()[0].frames()[1].joint_angles_rad().pop_back();

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "evogait/common/error.h"
@@ -170,6 +172,61 @@ TEST(Quantile, Interpolates) {
   EXPECT_EQ(Quantile({3, 1, 2}, 0.5), 2.0);
   EXPECT_NEAR(Quantile({0, 10}, 0.1), 1.0, 1e-12);
   EXPECT_EQ(Quantile({}, 0.5), 0.0);
+}
+
+// Trials on the nao-dc servo also draw its parameters, each within its range, from a stream of
+// their own: every other item is the same draw as without them, and the other servos' conditions
+// are unchanged.
+TEST(Conditions, TheNaoDcServosItemsAreDrawnOnTheirOwnStream) {
+  const ConditionRanges r;
+  const auto plain = SampleConditions(r, 50, 9, ConditionStream::kValidation, 11, 10.0);
+  const auto dc = SampleConditions(r, 50, 9, ConditionStream::kValidation, 11, 10.0, true);
+  std::set<double> delays;
+  for (std::size_t i = 0; i < dc.size(); ++i) {
+    EXPECT_FALSE(plain[i].actuator.has_value());
+    ASSERT_TRUE(dc[i].actuator.has_value());
+    nlohmann::json without = ToJson(dc[i]);
+    without.erase("actuator");
+    EXPECT_EQ(without, ToJson(plain[i]));
+    const ActuatorDraw& d = *dc[i].actuator;
+    EXPECT_GE(d.transport_delay_s, 0.005);
+    EXPECT_LE(d.transport_delay_s, 0.02);
+    EXPECT_GE(d.backlash_deg, 0.5);
+    EXPECT_LE(d.backlash_deg, 1.5);
+    EXPECT_GE(d.gearbox_efficiency, 0.6);
+    EXPECT_LE(d.gearbox_efficiency, 0.8);
+    EXPECT_GE(d.rotor_inertia_scale, 0.65);
+    EXPECT_LE(d.rotor_inertia_scale, 1.35);
+    ASSERT_EQ(d.calibration_offsets_deg.size(), 12u);
+    for (double o : d.calibration_offsets_deg) EXPECT_LE(std::fabs(o), 1.0);
+    delays.insert(d.transport_delay_s);
+  }
+  EXPECT_EQ(delays.size(), dc.size());  // drawn, not one value
+
+  // Applied to a nao-dc trial only.
+  TrialOptions base;
+  base.servo.model = ServoModel::kNaoDc;
+  const TrialOptions o = Apply(base, dc[0]);
+  EXPECT_EQ(o.servo.transport_delay_s, dc[0].actuator->transport_delay_s);
+  EXPECT_EQ(o.servo.backlash_deg, dc[0].actuator->backlash_deg);
+  EXPECT_EQ(o.servo.calibration_offsets_deg, dc[0].actuator->calibration_offsets_deg);
+  EXPECT_NO_THROW(Validate(o));
+  const TrialOptions ideal = Apply(TrialOptions{}, dc[0]);
+  EXPECT_EQ(ideal.servo.transport_delay_s, 0.0);
+  // What validate says it drew.
+  const auto items = DrawnItems(base, r);
+  EXPECT_NE(std::find(items.begin(), items.end(), "backlash_deg"), items.end());
+  const auto ideal_items = DrawnItems(TrialOptions{}, r);
+  EXPECT_EQ(std::find(ideal_items.begin(), ideal_items.end(), "backlash_deg"), ideal_items.end());
+  // A range upside down is refused, naming it.
+  ConditionRanges bad;
+  bad.actuator.backlash_deg_min = 2.0;
+  try {
+    Validate(bad, "robust.ranges");
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("robust.ranges.actuator.backlash_deg_min"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace evogait::sim

@@ -20,7 +20,8 @@ GenomeEvaluation EvaluateGenome(const SimModel& model, const gait::Genome& genom
   }
   Validate(robust.ranges, "robust.ranges");
   out.conditions = SampleConditions(robust.ranges, robust.conditions, options.seed, ConditionStream::kEvolution,
-                                    static_cast<int>(model.tree().bodies.size()), options.duration_s);
+                                    static_cast<int>(model.tree().bodies.size()), options.duration_s,
+                                    options.servo.model == ServoModel::kNaoDc);
   std::vector<double> fitness;
   std::size_t worst = 0;
   for (std::size_t i = 0; i < out.conditions.size(); ++i) {
@@ -44,7 +45,8 @@ nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome,
   Validate(ranges, "ranges");
   if (n < 1 || n > 1000) ThrowInvalid("conditions: must be in [1, 1000]");
   const auto conditions = SampleConditions(ranges, n, seed, ConditionStream::kValidation,
-                                           static_cast<int>(model.tree().bodies.size()), options.duration_s);
+                                           static_cast<int>(model.tree().bodies.size()), options.duration_s,
+                                           options.servo.model == ServoModel::kNaoDc);
   std::vector<double> speed, lateral, lateral_ratio, slip, slip_ratio, flight, steps, step_length, cost, tilt_margin,
       height_margin;
   int survived = 0;
@@ -72,6 +74,7 @@ nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome,
   };
   return {{"conditions", n},
           {"seed", seed},
+          {"drawn", DrawnItems(options, ranges)},
           {"survival_rate", static_cast<double>(survived) / n},
           {"speed_mps", dist(speed)},
           {"lateral_deviation_m", dist(lateral)},

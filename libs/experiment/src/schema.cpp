@@ -117,6 +117,8 @@ std::string OptionsIdl() {
   out.append("  };\n\n");
   out.append(fields::Idl(sim::TrialOptions{}, "TrialOptions"));
   out.append(fields::Idl(sim::RobustOptions{}, "RobustOptions"));
+  out.append("  // One robust condition's draw of the nao-dc servo's parameters (TrialCondition).\n");
+  out.append(fields::Idl(sim::ActuatorDraw{}, "ActuatorDraw"));
   out.append("};\n};\n#endif\n");
   return out;
 }

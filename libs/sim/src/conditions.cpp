@@ -10,6 +10,7 @@
 #include "evogait/common/fields_json.h"
 #include "evogait/sim/fitness.h"
 #include "evogait/sim/trial_json.h"
+#include "evogait/gait/cpg.h"
 
 namespace evogait::sim {
 namespace {
@@ -25,7 +26,7 @@ std::uint64_t ConditionSeed(std::uint64_t seed, ConditionStream stream, int inde
 }
 
 std::vector<Condition> SampleConditions(const ConditionRanges& r, int n, std::uint64_t seed, ConditionStream stream,
-                                        int bodies, double duration_s) {
+                                        int bodies, double duration_s, bool actuator) {
   std::vector<Condition> out;
   for (int i = 0; i < n; ++i) {
     std::mt19937_64 rng(ConditionSeed(seed, stream, i));
@@ -41,6 +42,21 @@ std::vector<Condition> SampleConditions(const ConditionRanges& r, int n, std::ui
     c.push_time_s = Uniform(rng, std::min(2.0, duration_s), std::max(std::min(2.0, duration_s), duration_s - 1.0));
     c.slope_deg = Uniform(rng, -r.slope_max_deg, r.slope_max_deg);
     if (!r.engines.empty()) c.engine = r.engines[static_cast<std::size_t>(i) % r.engines.size()];
+    if (actuator) {  // a stream of its own: the draws above are the same without it
+      std::mt19937_64 arng(SplitMix64(ConditionSeed(seed, stream, i) ^ 0x4e414f2d4443ULL));
+      const ActuatorRanges& a = r.actuator;
+      ActuatorDraw d;
+      d.transport_delay_s = Uniform(arng, a.transport_delay_s_min, a.transport_delay_s_max);
+      d.backlash_deg = Uniform(arng, a.backlash_deg_min, a.backlash_deg_max);
+      d.coulomb_friction_n_m = Uniform(arng, a.coulomb_friction_n_m_min, a.coulomb_friction_n_m_max);
+      d.viscous_friction_n_m_s = Uniform(arng, a.viscous_friction_n_m_s_min, a.viscous_friction_n_m_s_max);
+      d.rotor_inertia_scale = Uniform(arng, 1.0 - a.rotor_inertia_spread, 1.0 + a.rotor_inertia_spread);
+      d.gearbox_efficiency = Uniform(arng, a.gearbox_efficiency_min, a.gearbox_efficiency_max);
+      d.supply_ratio = Uniform(arng, a.supply_ratio_min, a.supply_ratio_max);
+      for (std::size_t j = 0; j < gait::kLegJointCount; ++j)
+        d.calibration_offsets_deg.push_back(Uniform(arng, -a.calibration_offset_max_deg, a.calibration_offset_max_deg));
+      c.actuator = d;
+    }
     out.push_back(c);
   }
   return out;
@@ -50,6 +66,17 @@ void Validate(const ConditionRanges& r, std::string_view path) {
   fields::Check(r, path);
   if (!(r.foot_friction_min <= r.foot_friction_max))
     ThrowInvalid(JoinPath(path, "foot_friction_min") + ": need 0 <= min <= max <= 10");
+  const ActuatorRanges& a = r.actuator;
+  const std::pair<const char*, std::pair<double, double>> pairs[] = {
+      {"transport_delay_s_min", {a.transport_delay_s_min, a.transport_delay_s_max}},
+      {"backlash_deg_min", {a.backlash_deg_min, a.backlash_deg_max}},
+      {"coulomb_friction_n_m_min", {a.coulomb_friction_n_m_min, a.coulomb_friction_n_m_max}},
+      {"viscous_friction_n_m_s_min", {a.viscous_friction_n_m_s_min, a.viscous_friction_n_m_s_max}},
+      {"gearbox_efficiency_min", {a.gearbox_efficiency_min, a.gearbox_efficiency_max}},
+      {"supply_ratio_min", {a.supply_ratio_min, a.supply_ratio_max}}};
+  for (const auto& [key, range] : pairs)
+    if (!(range.first <= range.second))
+      ThrowInvalid(JoinPath(JoinPath(path, "actuator"), key) + ": must not exceed the max");
 }
 
 void ValidateConditions(const TrialOptions& base, const ConditionRanges& r, std::string_view path) {
@@ -96,6 +123,17 @@ TrialOptions Apply(const TrialOptions& base, const Condition& c) {
   o.physics.slope_deg = c.slope_deg;
   o.servo.position_gain_per_s = base.servo.position_gain_per_s * c.servo_gain_scale;
   o.servo.board_gain_per_rad = base.servo.board_gain_per_rad * c.servo_gain_scale;  // nao-dc's gain
+  if (c.actuator && base.servo.model == ServoModel::kNaoDc) {
+    const ActuatorDraw& d = *c.actuator;
+    o.servo.transport_delay_s = d.transport_delay_s;
+    o.servo.backlash_deg = d.backlash_deg;
+    o.servo.coulomb_friction_n_m = d.coulomb_friction_n_m;
+    o.servo.viscous_friction_n_m_s = d.viscous_friction_n_m_s;
+    o.servo.rotor_inertia_scale = base.servo.rotor_inertia_scale * d.rotor_inertia_scale;
+    o.servo.gearbox_efficiency = d.gearbox_efficiency;
+    o.servo.supply_ratio = d.supply_ratio;
+    o.servo.calibration_offsets_deg = d.calibration_offsets_deg;
+  }
   // The control period must stay a whole number of steps (10 ms at 1 or 2 ms).
   return o;
 }
@@ -108,7 +146,19 @@ nlohmann::json ToJson(const Condition& c) {
           {"push_direction_rad", c.push_direction_rad}, {"push_time_s", c.push_time_s},
           {"slope_deg", c.slope_deg}};
   if (c.engine) j["engine"] = ToString(*c.engine);
+  if (c.actuator) j["actuator"] = fields::Write(*c.actuator);
   return j;
+}
+
+std::vector<std::string> DrawnItems(const TrialOptions& base, const ConditionRanges& r) {
+  std::vector<std::string> items = {"time_step_s", "solver_iterations", "foot_friction", "servo_gain_scale",
+                                    "body_mass_scale", "push", "slope_deg"};
+  if (!r.engines.empty()) items.emplace_back("engine (in turn)");
+  if (base.servo.model == ServoModel::kNaoDc)
+    for (const char* k : {"transport_delay_s", "backlash_deg", "coulomb_friction_n_m", "viscous_friction_n_m_s",
+                          "rotor_inertia_scale", "gearbox_efficiency", "supply_ratio", "calibration_offsets_deg"})
+      items.emplace_back(k);
+  return items;
 }
 
 double AggregateFitness(const std::vector<double>& f, Aggregate how, double k) {

@@ -99,6 +99,7 @@ msg::TrialCondition ToMsg(const sim::Condition& c) {
   m.push_direction_rad(c.push_direction_rad);
   m.push_time_s(c.push_time_s);
   m.slope_deg(c.slope_deg);
+  if (c.actuator) m.actuator().push_back(dds::ToMsg<msg::ActuatorDraw>(*c.actuator));
   return m;
 }
 
@@ -120,6 +121,15 @@ sim::Condition FromMsg(const msg::TrialCondition& m, const std::string& request_
   c.push_direction_rad = m.push_direction_rad();
   c.push_time_s = m.push_time_s();
   c.slope_deg = m.slope_deg();
+  if (!m.actuator().empty()) {
+    sim::ActuatorDraw d;
+    try {
+      dds::FromMsg(m.actuator().front(), "condition.actuator", d);
+    } catch (const Error& e) {
+      throw Error(ErrorCode::kUnsupportedVersion, "evaluation result " + request_id + ": " + e.what());
+    }
+    c.actuator = d;
+  }
   return c;
 }
 

@@ -15,6 +15,33 @@
 
 namespace evogait::sim {
 
+// How the "nao-dc" servo's parameters are drawn (docs/notes/actuator-sources.md §7 gives the
+// ranges' sources): each uniform on [min, max], the rotor inertia times U(1 - s, 1 + s), every
+// leg joint's calibration offset U(-max, max). Drawn only for trials on that servo, from a
+// stream of their own, so the other items are the same draws as without them.
+struct ActuatorRanges {
+  double transport_delay_s_min = 0.005, transport_delay_s_max = 0.02;
+  double backlash_deg_min = 0.5, backlash_deg_max = 1.5;
+  double coulomb_friction_n_m_min = 0.05, coulomb_friction_n_m_max = 0.2;
+  double viscous_friction_n_m_s_min = 0.01, viscous_friction_n_m_s_max = 0.05;
+  double rotor_inertia_spread = 0.35;
+  double gearbox_efficiency_min = 0.6, gearbox_efficiency_max = 0.8;
+  double supply_ratio_min = 0.9, supply_ratio_max = 1.2;
+  double calibration_offset_max_deg = 1.0;
+};
+
+// One condition's draw of the nao-dc servo's parameters.
+struct ActuatorDraw {
+  double transport_delay_s = 0.0;
+  double backlash_deg = 0.0;
+  double coulomb_friction_n_m = 0.0;
+  double viscous_friction_n_m_s = 0.0;
+  double rotor_inertia_scale = 1.0;
+  double gearbox_efficiency = 0.7;
+  double supply_ratio = 1.0;
+  std::vector<double> calibration_offsets_deg;  // per leg joint, gait order
+};
+
 // The distribution conditions are drawn from. Each condition draws every item independently.
 struct ConditionRanges {
   std::vector<double> time_steps_s = {0.002, 0.001};  // one of these, uniformly
@@ -28,6 +55,7 @@ struct ConditionRanges {
   // default): the trial's own engine. With both engines a gait must survive Bullet and MuJoCo
   // alike (docs/concepts/engines.md). Not drawn, so the other items' streams do not depend on it.
   std::vector<EngineKind> engines;
+  ActuatorRanges actuator;  // the nao-dc servo's items (drawn for trials on it only)
 };
 
 struct Condition {
@@ -39,6 +67,7 @@ struct Condition {
   std::vector<double> body_mass_scale;
   double push_impulse_n_s = 0.0, push_direction_rad = 0.0, push_time_s = 0.0;
   double slope_deg = 0.0;
+  std::optional<ActuatorDraw> actuator;  // the nao-dc servo's draw; unset for the other servos
 };
 
 // Independent random streams: conditions used while evolving and conditions used to validate
@@ -46,9 +75,14 @@ struct Condition {
 enum class ConditionStream : std::uint64_t { kEvolution = 0x45564f4c5645ULL, kValidation = 0x56414c4944ULL };
 std::uint64_t ConditionSeed(std::uint64_t seed, ConditionStream stream, int index);
 
-// n conditions for a model with `bodies` simulated bodies and gait time duration_s.
+// n conditions for a model with `bodies` simulated bodies and gait time duration_s; with
+// `actuator` (a trial on the nao-dc servo) each also draws the servo's parameters.
 std::vector<Condition> SampleConditions(const ConditionRanges& ranges, int n, std::uint64_t seed,
-                                        ConditionStream stream, int bodies, double duration_s);
+                                        ConditionStream stream, int bodies, double duration_s,
+                                        bool actuator = false);
+// What each condition draws for a trial with these options: "time_step_s", ..., and the
+// nao-dc servo's items when the trial runs on it (validate prints them).
+std::vector<std::string> DrawnItems(const TrialOptions& base, const ConditionRanges& ranges);
 void Validate(const ConditionRanges& r, std::string_view path);
 // Throws Error(kInvalidArgument) naming `path` when a condition drawn from `r` would not be a
 // valid trial on `base` (Apply, then Validate): a time step longer than base's control period,
@@ -87,6 +121,40 @@ inline constexpr fields::Choices<Aggregate, 2> kAggregates{{{Aggregate::kWorst, 
 
 // The fields, each declared once (fields.h).
 template <class V>
+void Fields(V& v, ActuatorRanges& r) {
+  using fields::Between;
+  v.Number("transport_delay_s_min", r.transport_delay_s_min, Between(0, 0.2), "Transport delay, uniform on [min, max].");
+  v.Number("transport_delay_s_max", r.transport_delay_s_max, Between(0, 0.2), "Transport delay, uniform on [min, max].");
+  v.Number("backlash_deg_min", r.backlash_deg_min, Between(0, 10), "The gears' play, uniform on [min, max].");
+  v.Number("backlash_deg_max", r.backlash_deg_max, Between(0, 10), "The gears' play, uniform on [min, max].");
+  v.Number("coulomb_friction_n_m_min", r.coulomb_friction_n_m_min, Between(0, 2), "Coulomb friction, uniform on [min, max].");
+  v.Number("coulomb_friction_n_m_max", r.coulomb_friction_n_m_max, Between(0, 2), "Coulomb friction, uniform on [min, max].");
+  v.Number("viscous_friction_n_m_s_min", r.viscous_friction_n_m_s_min, Between(0, 1), "Viscous friction, uniform on [min, max].");
+  v.Number("viscous_friction_n_m_s_max", r.viscous_friction_n_m_s_max, Between(0, 1), "Viscous friction, uniform on [min, max].");
+  v.Number("rotor_inertia_spread", r.rotor_inertia_spread, Between(0, 0.9), "Every motor's rotor inertia times U(1 - s, 1 + s).");
+  v.Number("gearbox_efficiency_min", r.gearbox_efficiency_min, Between(0.05, 1), "Gearbox efficiency, uniform on [min, max].");
+  v.Number("gearbox_efficiency_max", r.gearbox_efficiency_max, Between(0.05, 1), "Gearbox efficiency, uniform on [min, max].");
+  v.Number("supply_ratio_min", r.supply_ratio_min, Between(0.5, 1.5), "Supply voltage over nominal, uniform on [min, max].");
+  v.Number("supply_ratio_max", r.supply_ratio_max, Between(0.5, 1.5), "Supply voltage over nominal, uniform on [min, max].");
+  v.Number("calibration_offset_max_deg", r.calibration_offset_max_deg, Between(0, 10),
+           "Each leg joint's encoder offset U(-max, max).");
+}
+
+template <class V>
+void Fields(V& v, ActuatorDraw& d) {
+  using fields::Between;
+  v.Number("transport_delay_s", d.transport_delay_s, Between(0, 0.2), "The transport delay drawn.");
+  v.Number("backlash_deg", d.backlash_deg, Between(0, 10), "The gears' play drawn.");
+  v.Number("coulomb_friction_n_m", d.coulomb_friction_n_m, Between(0, 2), "The Coulomb friction drawn.");
+  v.Number("viscous_friction_n_m_s", d.viscous_friction_n_m_s, Between(0, 1), "The viscous friction drawn.");
+  v.Number("rotor_inertia_scale", d.rotor_inertia_scale, Between(0, 10), "The rotor inertias' scale drawn.");
+  v.Number("gearbox_efficiency", d.gearbox_efficiency, Between(0.05, 1), "The gearbox efficiency drawn.");
+  v.Number("supply_ratio", d.supply_ratio, Between(0.5, 1.5), "The supply ratio drawn.");
+  v.NumberList("calibration_offsets_deg", d.calibration_offsets_deg, fields::List{Between(-10, 10)},
+               "Each leg joint's encoder offset drawn, in the gait's joint order.");
+}
+
+template <class V>
 void Fields(V& v, ConditionRanges& r) {
   using fields::Between;
   v.NumberList("time_steps_s", r.time_steps_s, fields::List{Between(1e-5, 0.01), 1}, "Physics steps, one drawn uniformly per condition.");
@@ -100,6 +168,7 @@ void Fields(V& v, ConditionRanges& r) {
            "A horizontal torso impulse U(0, max), any direction, at a uniform gait time in [2 s, duration - 1 s].");
   v.Number("slope_max_deg", r.slope_max_deg, Between(0, 15), "Ground slope U(-max, max) along the walking direction.");
   v.EnumList("engines", r.engines, kEngines, "Condition i runs in engines[i mod size]; empty: the trial's own engine.");
+  v.Object("actuator", r.actuator, "The nao-dc servo's items, drawn for trials on that servo only.");
 }
 
 template <class V>
