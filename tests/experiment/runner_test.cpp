@@ -312,7 +312,8 @@ TEST(Runner, AnExperimentStoredBeforeTheResponseTimeDefaultResumesOnItsLaw) {
   ASSERT_EQ(sqlite3_exec(db,
                          "UPDATE experiments SET config = json_remove(config, "
                          "'$.trial.servo.velocity_response_s'); "
-                         "DROP TABLE experiment_leases; PRAGMA user_version = 9;",  // as schema 9 was
+                         "DROP TABLE experiment_leases; ALTER TABLE evaluations DROP COLUMN swing_clearance_m; "
+                         "PRAGMA user_version = 9;",  // as schema 9 was
                          nullptr, nullptr, nullptr),
             SQLITE_OK);
   sqlite3_close(db);

@@ -141,4 +141,35 @@ TEST(Artefacts, FlightShare) {
   EXPECT_NEAR(ind.flight_share, 0.5, 1e-9);
 }
 
+// Three steps of the left foot, lifted 10, 30 and 20 mm at their highest (its heel corners a
+// little higher than its toes), the right foot standing: three steps, and the clearance is the
+// median of the three swings' highest lowest corner, 20 mm. A foot that never clears 5 mm
+// takes no step and has no clearance.
+TEST(Artefacts, SwingClearanceIsTheMedianStepsHighestLift) {
+  ArtefactAccumulator a;
+  double t = 0.0;
+  auto tick = [&](double z) {
+    SoleSample left = Flat(0.0, 0.05, z);
+    left.z_m[2] += 0.002;  // a heel corner, higher: the lowest corner decides
+    left.z_m[3] += 0.002;
+    a.Add(t, left, Flat(0.0, -0.05, 0.0));
+    t += 0.01;
+  };
+  for (double peak : {0.010, 0.030, 0.020}) {
+    for (int k = 0; k < 5; ++k) tick(0.0);
+    for (int k = 1; k <= 10; ++k) tick(peak * (k <= 5 ? k / 5.0 : (10 - k) / 5.0 + 0.0001));
+  }
+  tick(0.0);
+  Indicators ind;
+  a.Finish(ind);
+  EXPECT_NEAR(ind.step_frequency_hz * (t - 0.01), 3.0, 1e-9);
+  EXPECT_NEAR(ind.swing_clearance_m, 0.020, 1e-12);
+  ArtefactAccumulator shuffle;
+  for (int k = 0; k <= 100; ++k) shuffle.Add(k * 0.01, Flat(0, 0.05, k % 10 == 5 ? 0.004 : 0.0), Flat(0, -0.05, 0.0));
+  Indicators none;
+  shuffle.Finish(none);
+  EXPECT_EQ(none.step_frequency_hz, 0.0);
+  EXPECT_EQ(none.swing_clearance_m, 0.0);
+}
+
 }  // namespace evogait::sim

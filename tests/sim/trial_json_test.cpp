@@ -22,14 +22,16 @@ TEST(TrialJson, ResultHasEveryIndicator) {
   r.indicators.flight_share = 0.25;
   r.indicators.step_frequency_hz = 3.75;
   r.indicators.step_length_m = 0.046875;
+  r.indicators.swing_clearance_m = 0.0234375;
   r.indicators.mechanical_work_j = 12.5;
   r.indicators.cost_of_transport = 1.5;
   r.fitness = 0.0;
   r.sim_time_s = 3.5;
   r.physics_steps = 1750;
   const auto j = ToJson(r);
-  // All eighteen indicators by name, with the values set above, and nothing else.
-  EXPECT_EQ(j.size(), 18u) << j.dump();
+  // All nineteen indicators by name, with the values set above, and nothing else.
+  EXPECT_EQ(j.size(), 19u) << j.dump();
+  EXPECT_EQ(j["swing_clearance_m"].get<double>(), 0.0234375);
   EXPECT_EQ(j["distance_m"].get<double>(), 1.0 / 3.0);
   EXPECT_EQ(j["speed_mps"].get<double>(), 0.125);
   EXPECT_EQ(j["lateral_deviation_m"].get<double>(), 0.0625);

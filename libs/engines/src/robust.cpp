@@ -47,8 +47,8 @@ nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome,
   const auto conditions = SampleConditions(ranges, n, seed, ConditionStream::kValidation,
                                            static_cast<int>(model.tree().bodies.size()), options.duration_s,
                                            options.servo.model == ServoModel::kNaoDc);
-  std::vector<double> speed, lateral, lateral_ratio, slip, slip_ratio, flight, steps, step_length, cost, tilt_margin,
-      height_margin;
+  std::vector<double> speed, lateral, lateral_ratio, slip, slip_ratio, flight, steps, step_length, clearance, cost,
+      tilt_margin, height_margin;
   int survived = 0;
   nlohmann::json per = nlohmann::json::array();
   for (const auto& c : conditions) {
@@ -64,6 +64,7 @@ nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome,
     flight.push_back(i.flight_share);
     steps.push_back(i.step_frequency_hz);
     step_length.push_back(i.step_length_m);
+    clearance.push_back(i.swing_clearance_m);
     cost.push_back(i.cost_of_transport);
     tilt_margin.push_back(options.fall_tilt_deg - i.max_tilt_deg);
     height_margin.push_back(i.min_torso_height_m - options.fall_torso_height_m);
@@ -84,6 +85,7 @@ nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome,
           {"flight_share", dist(flight)},
           {"step_frequency_hz", dist(steps)},
           {"step_length_m", dist(step_length)},
+          {"swing_clearance_m", dist(clearance)},
           {"cost_of_transport", dist(cost)},
           {"tilt_margin_deg", dist(tilt_margin)},
           {"torso_height_margin_m", dist(height_margin)},

@@ -64,12 +64,19 @@ void ArtefactAccumulator::Add(double t_s, const SoleSample& left, const SoleSamp
       }
       any = any || contact;
       bool all_high = true;
-      for (std::size_t c = 0; c < 4; ++c) all_high = all_high && now[k].z_m[c] > lift_height_m_;
+      double lowest = now[k].z_m[0];
+      for (std::size_t c = 0; c < 4; ++c) {
+        all_high = all_high && now[k].z_m[c] > lift_height_m_;
+        lowest = std::min(lowest, now[k].z_m[c]);
+      }
       if (all_high) lifted_[k] = true;
+      if (!contact) swing_peak_m_[k] = std::max(swing_peak_m_[k], lowest);
       if (contact && lifted_[k]) {
         ++steps_;
+        clearances_m_.push_back(swing_peak_m_[k]);
         lifted_[k] = false;
       }
+      if (contact) swing_peak_m_[k] = 0.0;
       if (touching > 0) {
         slip_m_ += moved / touching;  // the sole's mean sliding distance over this interval
         contact_s_ += dt;
@@ -89,6 +96,12 @@ void ArtefactAccumulator::Finish(Indicators& ind) const {
   ind.flight_share = total_s_ > 0.0 ? flight_s_ / total_s_ : 0.0;
   ind.step_frequency_hz = total_s_ > 0.0 ? static_cast<double>(steps_) / total_s_ : 0.0;
   ind.step_length_m = steps_ > 0 ? ind.distance_m / static_cast<double>(steps_) : 0.0;
+  if (!clearances_m_.empty()) {  // the median: the lower middle for an even count, then the mean
+    std::vector<double> c = clearances_m_;
+    std::sort(c.begin(), c.end());
+    const std::size_t n = c.size();
+    ind.swing_clearance_m = n % 2 == 1 ? c[n / 2] : 0.5 * (c[n / 2 - 1] + c[n / 2]);
+  }
 }
 
 void EnergyAccumulator::Add(const double* torque_n_m, const double* speed_rad_per_s, std::size_t joints,

@@ -71,6 +71,8 @@ inline constexpr std::array kIndicators = {
                       "touchdowns of a sole that had lifted clear (5 mm) per second of gait"),
     EVOGAIT_INDICATOR(indicators.step_length_m, IndicatorKind::kReal, "step_length_m", "m",
                       "distance_m per step; 0 when no foot lifted clear"),
+    EVOGAIT_INDICATOR(indicators.swing_clearance_m, IndicatorKind::kReal, "swing_clearance_m", "m",
+                      "median over the steps of the swing sole's highest lift; 0 without steps"),
     EVOGAIT_INDICATOR(indicators.mechanical_work_j, IndicatorKind::kReal, "mechanical_work_j", "J",
                       "positive work of the joint motors over the gait"),
     EVOGAIT_INDICATOR(indicators.cost_of_transport, IndicatorKind::kReal, "cost_of_transport", "1",

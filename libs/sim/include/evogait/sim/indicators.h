@@ -48,6 +48,7 @@ struct Indicators {
   // Steps (ArtefactAccumulator): touchdowns of a sole that had lifted clear of the ground.
   double step_frequency_hz = 0.0;  // steps per second of gait time
   double step_length_m = 0.0;      // distance_m per step (0 without steps)
+  double swing_clearance_m = 0.0;  // median over the steps of the swing sole's highest lift (0 without)
   // Energy (EnergyAccumulator).
   double mechanical_work_j = 0.0;  // positive work of the joint motors over the gait
   double cost_of_transport = 0.0;  // mechanical_work_j / (m g max(distance_m, 0.01 m))
@@ -61,7 +62,9 @@ struct Indicators {
 // of their touching corners' mean sliding speed; flight_share = the share of intervals that
 // end with neither sole in contact. A step is a sole touching down after all its corners were
 // higher than lift_height_m: step_frequency_hz = steps / time, step_length_m = distance / steps.
-// A shuffle whose feet never clear lift_height_m takes no steps at all.
+// A step's clearance is the highest its sole's lowest corner rose while no corner touched:
+// swing_clearance_m is the median over the steps. A shuffle whose feet never clear
+// lift_height_m takes no steps at all.
 struct SoleSample {
   std::array<double, 4> x_m, y_m, z_m;  // the four bottom corners
 };
@@ -71,14 +74,16 @@ class ArtefactAccumulator {
   explicit ArtefactAccumulator(double contact_height_m = 0.001, double lift_height_m = 0.005)
       : contact_height_m_(contact_height_m), lift_height_m_(lift_height_m) {}
   void Add(double t_s, const SoleSample& left, const SoleSample& right);
-  // Writes foot_slip_mps, flight_share, step_frequency_hz and step_length_m into `ind`
-  // (step_length_m uses ind.distance_m).
+  // Writes foot_slip_mps, flight_share, step_frequency_hz, step_length_m and swing_clearance_m
+  // into `ind` (step_length_m uses ind.distance_m).
   void Finish(Indicators& ind) const;
 
  private:
   double contact_height_m_;
   double lift_height_m_;
   bool lifted_[2] = {false, false};
+  double swing_peak_m_[2] = {0.0, 0.0};  // the current swing's highest lowest corner
+  std::vector<double> clearances_m_;     // one per step
   long long steps_ = 0;
   bool started_ = false;
   double last_t_ = 0.0;
