@@ -83,6 +83,17 @@ double DcJointServo::Torque(double target_rad, double angle_rad, double w, doubl
   return tau - coulomb_n_m_ * std::tanh(w / 0.01) - viscous_n_m_s_ * w;
 }
 
+std::vector<DcJointServo> MakeDcJointServos(const SimModel& model, const ServoOptions& servo) {
+  const std::size_t bodies = model.tree().bodies.size();
+  std::vector<double> offset(bodies, 0.0);  // by body: the leg joints' offsets
+  const auto offsets = CalibrationOffsetsRad(servo);
+  for (std::size_t j = 0; j < gait::kLegJointCount; ++j)
+    if (model.body_of_leg_joint()[j] > 0) offset[static_cast<std::size_t>(model.body_of_leg_joint()[j])] = offsets[j];
+  std::vector<DcJointServo> out;
+  for (std::size_t b = 1; b < bodies; ++b) out.emplace_back(model.limits()[b], servo, offset[b]);
+  return out;
+}
+
 std::vector<double> CalibrationOffsetsRad(const ServoOptions& servo) {
   std::vector<double> out(gait::kLegJointCount, 0.0);
   for (std::size_t i = 0; i < out.size() && i < servo.calibration_offsets_deg.size(); ++i)

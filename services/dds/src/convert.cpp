@@ -12,26 +12,21 @@ namespace evogait::dds {
 
 // The genes in their declared order (gait::GeneSpecs), as the generated GaitGenes lays them out.
 msg::GaitGenes ToMsg(const gait::Genome& g) {
-  eprosima::fastcdr::FastBuffer buffer;
-  {
-    eprosima::fastcdr::Cdr out(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
-    for (double v : gait::ToVector(g)) out << v;
-  }
-  eprosima::fastcdr::Cdr in(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
   msg::GaitGenes m;
-  m.deserialize(in);
+  ThroughCdr(
+      [&](eprosima::fastcdr::Cdr& out) {
+        for (double v : gait::ToVector(g)) out << v;
+      },
+      [&](eprosima::fastcdr::Cdr& in) { m.deserialize(in); });
   return m;
 }
 
 gait::Genome FromMsg(const msg::GaitGenes& m) {
-  eprosima::fastcdr::FastBuffer buffer;
-  {
-    eprosima::fastcdr::Cdr out(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
-    m.serialize(out);
-  }
-  eprosima::fastcdr::Cdr in(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
   std::array<double, gait::kGeneCount> v{};
-  for (double& x : v) in >> x;
+  ThroughCdr([&](eprosima::fastcdr::Cdr& out) { m.serialize(out); },
+             [&](eprosima::fastcdr::Cdr& in) {
+               for (double& x : v) in >> x;
+             });
   return gait::FromVector(v);
 }
 

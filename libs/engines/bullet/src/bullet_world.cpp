@@ -250,14 +250,7 @@ void BulletWorld::Impl::Build() {
   targets.assign(bodies.size(), 0.0);
   torques_n_m.assign(static_cast<std::size_t>(links), 0.0);
   joint_inertia_kg_m2.assign(static_cast<std::size_t>(links), 0.0);
-  if (servo.model == ServoModel::kNaoDc) {
-    std::vector<double> offset(bodies.size(), 0.0);  // by body: the leg joints' offsets
-    const auto offsets = CalibrationOffsetsRad(servo);
-    for (std::size_t j = 0; j < gait::kLegJointCount; ++j)
-      if (model.body_of_leg_joint()[j] > 0) offset[static_cast<std::size_t>(model.body_of_leg_joint()[j])] = offsets[j];
-    for (int i = 0; i < links; ++i)
-      dc.emplace_back(model.limits()[static_cast<std::size_t>(i + 1)], servo, offset[static_cast<std::size_t>(i + 1)]);
-  }
+  if (servo.model == ServoModel::kNaoDc) dc = MakeDcJointServos(model, servo);
   sub_inertia_kg_m2.resize(bodies.size());
   sub_moment_kg_m.resize(bodies.size());
   sub_mass_kg.resize(bodies.size());

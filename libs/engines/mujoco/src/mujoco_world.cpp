@@ -193,13 +193,7 @@ class MujocoWorld : public sim::Engine {
       m_->actuator_forcerange[2 * a] = range.lower_n_m;
       m_->actuator_forcerange[2 * a + 1] = range.upper_n_m;
     }
-    if (servo.model == sim::ServoModel::kNaoDc) {
-      std::vector<double> offset(nbodies, 0.0);  // by body: the leg joints' offsets
-      const auto offsets = sim::CalibrationOffsetsRad(servo);
-      for (std::size_t j = 0; j < gait::kLegJointCount; ++j)
-        if (model.body_of_leg_joint()[j] > 0) offset[static_cast<std::size_t>(model.body_of_leg_joint()[j])] = offsets[j];
-      for (std::size_t b = 1; b < nbodies; ++b) dc_.emplace_back(model.limits()[b], servo, offset[b]);
-    }
+    if (servo.model == sim::ServoModel::kNaoDc) dc_ = sim::MakeDcJointServos(model, servo);
     d_ = mj_makeData(m_);
     if (!d_) throw Error(ErrorCode::kInternal, "mujoco: cannot make the data");
     targets_.assign(static_cast<std::size_t>(bodies), 0.0);

@@ -80,5 +80,8 @@ class DcJointServo {
 // The calibration offset of each leg joint, in radians, in the gait's order (all 0 when the
 // servo names none).
 std::vector<double> CalibrationOffsetsRad(const ServoOptions& servo);
+// The nao-dc servo of every joint of the model's tree, index = body - 1, each with its leg
+// joint's calibration offset (what both engines hold).
+std::vector<DcJointServo> MakeDcJointServos(const SimModel& model, const ServoOptions& servo);
 
 }  // namespace evogait::sim

@@ -113,32 +113,40 @@ class CdrReader {
   std::string path_;
 };
 
-// s as the generated message M whose IDL fields::Idl(s, ...) wrote.
-template <class M, class S>
-M ToMsg(const S& s) {
+// Writes with `write(Cdr&)` into a buffer, then reads it back with `read(Cdr&)`: the one CDR
+// round trip between a core struct and its generated message.
+template <class Write, class Read>
+void ThroughCdr(Write&& write, Read&& read) {
   eprosima::fastcdr::FastBuffer buffer;
   {
     eprosima::fastcdr::Cdr out(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
-    CdrWriter w(out);
-    Fields(w, const_cast<S&>(s));  // the writer only reads
+    write(out);
   }
   eprosima::fastcdr::Cdr in(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
+  read(in);
+}
+
+// s as the generated message M whose IDL fields::Idl(s, ...) wrote.
+template <class M, class S>
+M ToMsg(const S& s) {
   M m;
-  m.deserialize(in);
+  ThroughCdr(
+      [&](eprosima::fastcdr::Cdr& out) {
+        CdrWriter w(out);
+        Fields(w, const_cast<S&>(s));  // the writer only reads
+      },
+      [&](eprosima::fastcdr::Cdr& in) { m.deserialize(in); });
   return m;
 }
 
 // The inverse: s read back from m (its enumeration names and every declared bound checked).
 template <class M, class S>
 void FromMsg(const M& m, std::string_view path, S& s) {
-  eprosima::fastcdr::FastBuffer buffer;
-  {
-    eprosima::fastcdr::Cdr out(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
-    m.serialize(out);
-  }
-  eprosima::fastcdr::Cdr in(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
-  CdrReader r(in, path);
-  Fields(r, s);
+  ThroughCdr([&](eprosima::fastcdr::Cdr& out) { m.serialize(out); },
+             [&](eprosima::fastcdr::Cdr& in) {
+               CdrReader r(in, path);
+               Fields(r, s);
+             });
   fields::Check(s, path);
 }
 
