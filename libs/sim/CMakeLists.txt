@@ -16,6 +16,7 @@ add_library(evogait_sim_core
   src/agreement.cpp
   src/job.cpp
   src/delayed_engine.cpp
+  src/sensors.cpp
 )
 target_include_directories(evogait_sim_core PUBLIC include)
 target_link_libraries(evogait_sim_core PUBLIC evogait_gait evogait_robot)

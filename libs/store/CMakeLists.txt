@@ -12,6 +12,7 @@ set(EVOGAIT_MIGRATIONS
   0010_servo_response_time.sql
   0011_experiment_leases.sql
   0012_swing_clearance.sql
+  0013_feedback_gains.sql
 )
 set(migrations_cpp "${CMAKE_CURRENT_BINARY_DIR}/migrations_embedded.cpp")
 set(body "// Generated from db/migrations by libs/store/CMakeLists.txt. Do not edit.\n#include \"migrations.h\"\nnamespace evogait::store {\nconst std::vector<Migration>& Migrations() {\n  static const std::vector<Migration> m = {\n")

@@ -32,9 +32,9 @@ std::vector<unsigned char> Serialized(const msg::EvaluationRequest& r);
 // A well-formed request of protocol 3, recorded, as bytes (CDR, little endian, with its
 // encapsulation header); kRecordOffset is where its `record` byte lies: after the two empty ids
 // (8 bytes each with padding), the protocol version and padding (8), the three ids (16) and the
-// ten genes (80). Fast CDR throws BadParamException for a boolean other than 0 or 1, which the
+// fourteen genes (112). Fast CDR throws BadParamException for a boolean other than 0 or 1, which the
 // generated type support does not catch.
-constexpr std::size_t kRecordOffset = 4 + 120;
+constexpr std::size_t kRecordOffset = 4 + 152;
 std::vector<unsigned char> GoodRequest() {
   msg::EvaluationRequest r;
   r.protocol_version(3);

@@ -263,7 +263,8 @@ TEST(ExperimentConfig, CmaesNeedsAFreeGene) {
   auto j = Demo();
   j["algorithm"] = "cmaes";
   j["fixed_genes"] = nlohmann::json::object();
-  for (const auto& spec : gait::GeneSpecs()) j["fixed_genes"][std::string(spec.key)] = (spec.min + spec.max) / 2;
+  for (const auto& spec : gait::GeneSpecs())  // the open-loop model holds the feedback gains
+    if (!spec.feedback) j["fixed_genes"][std::string(spec.key)] = (spec.min + spec.max) / 2;
   j["frequency_range_hz"] = {0.5, 2.5};
   EXPECT_NE(ErrorOf(j).find("fixed_genes: cmaes needs at least one gene that is not fixed"), std::string::npos);
   j["fixed_genes"].erase("swing_amplitude");

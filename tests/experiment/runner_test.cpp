@@ -313,6 +313,10 @@ TEST(Runner, AnExperimentStoredBeforeTheResponseTimeDefaultResumesOnItsLaw) {
                          "UPDATE experiments SET config = json_remove(config, "
                          "'$.trial.servo.velocity_response_s'); "
                          "DROP TABLE experiment_leases; ALTER TABLE evaluations DROP COLUMN swing_clearance_m; "
+                         "ALTER TABLE evaluations DROP COLUMN ankle_pitch_gyro_gain_s; "
+                         "ALTER TABLE evaluations DROP COLUMN ankle_roll_gyro_gain_s; "
+                         "ALTER TABLE evaluations DROP COLUMN hip_roll_gyro_gain_s; "
+                         "ALTER TABLE evaluations DROP COLUMN heading_gain_per_rad; "
                          "PRAGMA user_version = 9;",  // as schema 9 was
                          nullptr, nullptr, nullptr),
             SQLITE_OK);

@@ -31,7 +31,9 @@ json DefaultsOf(const json& schema) {
 
 TEST(Schema, ListsTheTenGenesOfTableIAndTheIndicators) {
   const json doc = ex::SchemaDocument();
-  ASSERT_EQ(doc["genes"].size(), 10u);
+  ASSERT_EQ(doc["genes"].size(), 14u);  // Table I's ten, then the feedback model's four gains
+  for (std::size_t i = 0; i < 14; ++i) EXPECT_EQ(doc["genes"][i]["model"], i < 10 ? "cpg" : "cpg-feedback") << i;
+  EXPECT_EQ(doc["genes"][13]["name"], "heading_gain_per_rad");
   EXPECT_EQ(doc["genes"][0]["name"], "frequency_hz");
   EXPECT_EQ(doc["genes"][1]["name"], "hip_pitch_amplitude_deg");
   EXPECT_EQ(doc["genes"][1]["max"], 62.0);

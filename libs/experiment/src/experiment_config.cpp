@@ -82,7 +82,17 @@ void Validate(const ExperimentConfig& c) {
     if (!std::isfinite(value) || value < it->min || value > it->max)
       ThrowInvalid("fixed_genes." + key + ": outside [" + FormatNumber(it->min) + ", " + FormatNumber(it->max) + "]");
   }
-  if (c.algorithm == "cmaes" && c.fixed_genes.size() >= gait::kGeneCount)
+  if (c.gait_model == gait::GaitModel::kCpg) {
+    for (const auto& [key, value] : c.fixed_genes)
+      for (const auto& s : gait::GeneSpecs())
+        if (s.feedback && s.key == key)
+          ThrowInvalid("fixed_genes." + key + ": a gain of the feedback model; give \"gait_model\": \"cpg-feedback\"");
+    for (std::size_t i = 0; i < c.initial_genomes.size(); ++i)
+      if (gait::ClosedLoop(c.initial_genomes[i]))
+        ThrowInvalid("initial_genomes[" + std::to_string(i) +
+                     "]: has feedback gains; the open-loop model holds them at 0 (give \"gait_model\": \"cpg-feedback\")");
+  }
+  if (c.algorithm == "cmaes" && MakeSearchSpace(c).FreeDims().empty())
     ThrowInvalid("fixed_genes: cmaes needs at least one gene that is not fixed");
   if (static_cast<int>(c.initial_genomes.size()) > c.population_size)
     ThrowInvalid("initial_genomes: more genomes than population_size");
@@ -262,6 +272,7 @@ evolve::SearchSpace MakeSearchSpace(const ExperimentConfig& c) {
     }
     auto it = c.fixed_genes.find(d.name);
     if (it != c.fixed_genes.end()) d.fixed = it->second;  // kept as given (a phase: any angle)
+    if (s.feedback && c.gait_model == gait::GaitModel::kCpg) d.fixed = 0.0;  // the open-loop CPG
     space.dims.push_back(d);
   }
   space.Validate();

@@ -34,6 +34,7 @@ nlohmann::json SchemaDocument() {
                      {"max", s.max},
                      {"levels", s.levels},
                      {"periodic", s.periodic},
+                     {"model", s.feedback ? "cpg-feedback" : "cpg"},
                      {"meaning", s.meaning}});
   nlohmann::json indicators = nlohmann::json::array();
   for (const auto& s : sim::kIndicators)

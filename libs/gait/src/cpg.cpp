@@ -44,14 +44,16 @@ GaitPattern MakePattern(const Genome& g) {
   return p;
 }
 
-LegTargets GaitTargets(const GaitPattern& p, double t_s) {
+LegTargets GaitTargets(const GaitPattern& p, double t_s) { return GaitTargets(p, t_s, {1.0, 1.0}); }
+
+LegTargets GaitTargets(const GaitPattern& p, double t_s, const std::array<double, 2>& hip_amplitude_scale) {
   LegTargets q{};
   const double phi_r = p.omega_rad_per_s * t_s;
   const double phi_l = phi_r - kPi;  // half a period later
-  auto leg = [&](double phi, double roll_sign, LegJoint yaw, LegJoint hip_roll, LegJoint hip,
+  auto leg = [&](double phi, double roll_sign, double hip_scale, LegJoint yaw, LegJoint hip_roll, LegJoint hip,
                  LegJoint knee, LegJoint ankle, LegJoint ankle_roll) {
     q[Index(yaw)] = 0.0;
-    q[Index(hip)] = p.hip_offset_rad + p.hip_amplitude_rad * std::sin(phi);
+    q[Index(hip)] = p.hip_offset_rad + hip_scale * p.hip_amplitude_rad * std::sin(phi);
     q[Index(knee)] = p.knee_offset_rad + p.knee_amplitude_rad * std::sin(phi + p.knee_phase_rad);
     q[Index(ankle)] =
         p.ankle_offset_rad + p.ankle_amplitude_rad * std::sin(phi + p.ankle_phase_rad);
@@ -59,21 +61,30 @@ LegTargets GaitTargets(const GaitPattern& p, double t_s) {
     q[Index(hip_roll)] = roll;
     q[Index(ankle_roll)] = -roll;
   };
-  leg(phi_r, 1.0, LegJoint::kRHipYawPitch, LegJoint::kRHipRoll, LegJoint::kRHipPitch,
+  leg(phi_r, 1.0, hip_amplitude_scale[1], LegJoint::kRHipYawPitch, LegJoint::kRHipRoll, LegJoint::kRHipPitch,
       LegJoint::kRKneePitch, LegJoint::kRAnklePitch, LegJoint::kRAnkleRoll);
-  leg(phi_l, -1.0, LegJoint::kLHipYawPitch, LegJoint::kLHipRoll, LegJoint::kLHipPitch,
+  leg(phi_l, -1.0, hip_amplitude_scale[0], LegJoint::kLHipYawPitch, LegJoint::kLHipRoll, LegJoint::kLHipPitch,
       LegJoint::kLKneePitch, LegJoint::kLAnklePitch, LegJoint::kLAnkleRoll);
   return q;
 }
 
-LegTargets BlendedTargets(const GaitPattern& p, double t_s, double blend_s) {
-  LegTargets gait = GaitTargets(p, t_s);
-  if (blend_s <= 0.0 || t_s >= blend_s) return gait;
+double BlendFactor(double t_s, double blend_s) {
+  if (blend_s <= 0.0 || t_s >= blend_s) return 1.0;
   const double u = t_s < 0.0 ? 0.0 : t_s / blend_s;
-  const double s = u * u * (3.0 - 2.0 * u);
+  return u * u * (3.0 - 2.0 * u);
+}
+
+LegTargets Blend(const LegTargets& gait, double t_s, double blend_s) {
+  if (blend_s <= 0.0 || t_s >= blend_s) return gait;
+  const double s = BlendFactor(t_s, blend_s);
   const LegTargets neutral = NeutralPosture();
-  for (std::size_t i = 0; i < kLegJointCount; ++i) gait[i] = neutral[i] + s * (gait[i] - neutral[i]);
-  return gait;
+  LegTargets out = gait;
+  for (std::size_t i = 0; i < kLegJointCount; ++i) out[i] = neutral[i] + s * (gait[i] - neutral[i]);
+  return out;
+}
+
+LegTargets BlendedTargets(const GaitPattern& p, double t_s, double blend_s) {
+  return Blend(GaitTargets(p, t_s), t_s, blend_s);
 }
 
 }  // namespace evogait::gait

@@ -55,6 +55,9 @@ std::vector<Condition> SampleConditions(const ConditionRanges& r, int n, std::ui
       d.supply_ratio = Uniform(arng, a.supply_ratio_min, a.supply_ratio_max);
       for (std::size_t j = 0; j < gait::kLegJointCount; ++j)
         d.calibration_offsets_deg.push_back(Uniform(arng, -a.calibration_offset_max_deg, a.calibration_offset_max_deg));
+      d.imu_delay_s = Uniform(arng, a.imu_delay_s_min, a.imu_delay_s_max);  // after the servo's: those are unchanged
+      for (int k = 0; k < 3; ++k) d.gyro_bias_rad_per_s.push_back(Uniform(arng, -a.gyro_bias_max_rad_per_s, a.gyro_bias_max_rad_per_s));
+      for (int k = 0; k < 3; ++k) d.accel_bias_mps2.push_back(Uniform(arng, -a.accel_bias_max_mps2, a.accel_bias_max_mps2));
       c.actuator = d;
     }
     out.push_back(c);
@@ -73,7 +76,8 @@ void Validate(const ConditionRanges& r, std::string_view path) {
       {"coulomb_friction_n_m_min", {a.coulomb_friction_n_m_min, a.coulomb_friction_n_m_max}},
       {"viscous_friction_n_m_s_min", {a.viscous_friction_n_m_s_min, a.viscous_friction_n_m_s_max}},
       {"gearbox_efficiency_min", {a.gearbox_efficiency_min, a.gearbox_efficiency_max}},
-      {"supply_ratio_min", {a.supply_ratio_min, a.supply_ratio_max}}};
+      {"supply_ratio_min", {a.supply_ratio_min, a.supply_ratio_max}},
+      {"imu_delay_s_min", {a.imu_delay_s_min, a.imu_delay_s_max}}};
   for (const auto& [key, range] : pairs)
     if (!(range.first <= range.second))
       ThrowInvalid(JoinPath(JoinPath(path, "actuator"), key) + ": must not exceed the max");
@@ -133,6 +137,9 @@ TrialOptions Apply(const TrialOptions& base, const Condition& c) {
     o.servo.gearbox_efficiency = d.gearbox_efficiency;
     o.servo.supply_ratio = d.supply_ratio;
     o.servo.calibration_offsets_deg = d.calibration_offsets_deg;
+    o.sensors.imu_delay_s = d.imu_delay_s;
+    o.sensors.gyro_bias_rad_per_s = d.gyro_bias_rad_per_s;
+    o.sensors.accel_bias_mps2 = d.accel_bias_mps2;
   }
   // The control period must stay a whole number of steps (10 ms at 1 or 2 ms).
   return o;
@@ -156,7 +163,8 @@ std::vector<std::string> DrawnItems(const TrialOptions& base, const ConditionRan
   if (!r.engines.empty()) items.emplace_back("engine (in turn)");
   if (base.servo.model == ServoModel::kNaoDc)
     for (const char* k : {"transport_delay_s", "backlash_deg", "coulomb_friction_n_m", "viscous_friction_n_m_s",
-                          "rotor_inertia_scale", "gearbox_efficiency", "supply_ratio", "calibration_offsets_deg"})
+                          "rotor_inertia_scale", "gearbox_efficiency", "supply_ratio", "calibration_offsets_deg",
+                          "imu_delay_s", "gyro_bias_rad_per_s", "accel_bias_mps2"})
       items.emplace_back(k);
   return items;
 }

@@ -86,6 +86,11 @@ void Validate(const TrialOptions& o) {
   if (!o.servo.calibration_offsets_deg.empty() && o.servo.calibration_offsets_deg.size() != gait::kLegJointCount)
     ThrowInvalid("trial.servo.calibration_offsets_deg: " + std::to_string(o.servo.calibration_offsets_deg.size()) +
                  " values; give one per leg joint (" + std::to_string(gait::kLegJointCount) + ") or none");
+  for (const auto& [name, list] : {std::pair{"gyro_bias_rad_per_s", &o.sensors.gyro_bias_rad_per_s},
+                                   std::pair{"accel_bias_mps2", &o.sensors.accel_bias_mps2}})
+    if (!list->empty() && list->size() != 3)
+      ThrowInvalid(std::string("trial.sensors.").append(name).append(": ").append(std::to_string(list->size())).append(
+          " values; give x, y and z or none"));
   if (1.0 / o.servo.control_rate_hz < o.physics.time_step_s * (1.0 - 1e-9))
     ThrowInvalid("trial.servo.control_rate_hz: the control period is shorter than the physics step");
 }

@@ -4,8 +4,10 @@
 #include <numbers>
 #include <random>
 
-#include "evogait/sim/fitness.h"
+#include "evogait/gait/controller.h"
 #include "evogait/sim/engine.h"
+#include "evogait/sim/fitness.h"
+#include "evogait/sim/sensors.h"
 
 namespace evogait::sim {
 namespace {
@@ -81,7 +83,11 @@ TrialResult RunTrial(Engine& world, const gait::Genome& genome, const TrialOptio
   if (record) record->gait_start_s = world.time_s();
 
   // 2. Gait.
-  const gait::GaitPattern pattern = gait::MakePattern(genome);
+  gait::GaitController controller(genome, options.blend_s);
+  const double slope = options.physics.slope_deg * std::numbers::pi / 180.0;
+  const Eigen::Vector3d gravity(-options.physics.gravity_mps2 * std::sin(slope), 0.0,
+                                -options.physics.gravity_mps2 * std::cos(slope));
+  Imu imu(options.sensors, SensorSeed(options.seed), tick_s, gravity);
   IndicatorAccumulator acc(limits);
   acc.Add(after_settle);
   ArtefactAccumulator artefacts;
@@ -103,7 +109,12 @@ TrialResult RunTrial(Engine& world, const gait::Genome& genome, const TrialOptio
   const long long ticks = std::max(1LL, StepsFor(options.duration_s, tick_s));
   for (long long k = 0; k < ticks && !acc.fallen(); ++k) {
     const double t_gait = static_cast<double>(k) * tick_s;
-    commanded = gait::BlendedTargets(pattern, t_gait, options.blend_s);
+    gait::GyroReading gyro;
+    if (controller.closed_loop()) {  // an open-loop gait reads nothing
+      const ImuSample r = imu.Read(world.TorsoPose());
+      for (int i = 0; i < 3; ++i) gyro.rate_rad_per_s[static_cast<std::size_t>(i)] = r.gyro_rad_per_s[i];
+    }
+    commanded = controller.Targets(t_gait, k == 0 ? 0.0 : tick_s, gyro);
     world.SetTargets(commanded);
     // A push is an impulse spread over the one control tick that contains push_time_s.
     const bool pushing = push.push_impulse_n_s > 0.0 && push.push_time_s >= t_gait && push.push_time_s < t_gait + tick_s;

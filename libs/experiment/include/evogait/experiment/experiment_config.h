@@ -61,6 +61,9 @@ struct ExperimentConfig {
   // frequency fixed at 2 Hz as the paper fixes it (give "fixed_genes": {} to search it too).
   std::string name = "experiment";
   std::string algorithm = "ga";  // ga, cmaes, random, grid, nsga2
+  // The gait model searched: the paper's open-loop CPG (its feedback gains held at 0), or the
+  // CPG with feedback, whose gains are searched too (gait/controller.h).
+  gait::GaitModel gait_model = gait::GaitModel::kCpg;
   int population_size = 20;
   int generations = 10;
   std::uint64_t seed = 0;
@@ -134,6 +137,9 @@ void Fields(V& v, ExperimentConfig& c) {
   using fields::Between;
   v.Text("name", c.name, Between(1, 200), "The experiment's name.");
   v.Enum("algorithm", c.algorithm, kAlgorithms, "The optimiser: ga, cmaes, random search, grid search or nsga2.");
+  v.Enum("gait_model", c.gait_model, gait::kGaitModels,
+         "cpg: the paper's open-loop CPG (Table I's genes); cpg-feedback: the CPG with gyro and heading feedback, its "
+         "four gains searched too.");
   v.Integer("population_size", c.population_size, Between(1, kMaxPopulation), "Genomes per generation.");
   v.Integer("generations", c.generations, Between(1, kMaxGenerations), "Generations to run.");
   v.Unsigned("seed", c.seed, "The experiment's seed: the same seed gives the same run.");
@@ -163,7 +169,8 @@ std::vector<std::string> SubmissionNotes(const nlohmann::json& submitted,
                                          const ExperimentConfig& c);
 nlohmann::json ToJson(const ExperimentConfig& c);
 
-// The Table I genome as a search space, with the configured genes fixed.
+// The genome as a search space, with the configured genes fixed (and the feedback gains at 0
+// for the open-loop model).
 evolve::SearchSpace MakeSearchSpace(const ExperimentConfig& c);
 std::unique_ptr<evolve::Optimizer> MakeOptimizer(const ExperimentConfig& c);
 

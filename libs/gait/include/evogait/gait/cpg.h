@@ -76,10 +76,15 @@ GaitPattern MakePattern(const Genome& g);
 
 // Targets of the gait at gait time t_s (the equations above).
 LegTargets GaitTargets(const GaitPattern& p, double t_s);
+// The same with each leg's hip pitch amplitude scaled (left, right); {1, 1} is GaitTargets.
+LegTargets GaitTargets(const GaitPattern& p, double t_s, const std::array<double, 2>& hip_amplitude_scale);
 
 // Targets while blending from the neutral posture into the gait: for t_s < blend_s the target
 // is neutral + s (gait(t) - neutral) with s = smoothstep(t_s / blend_s) = 3u^2 - 2u^3;
 // from blend_s on it is the gait. blend_s <= 0 starts the gait at once.
 LegTargets BlendedTargets(const GaitPattern& p, double t_s, double blend_s);
+// The blend factor s at gait time t_s (1 from blend_s on), and the blend of these gait targets.
+double BlendFactor(double t_s, double blend_s);
+LegTargets Blend(const LegTargets& gait, double t_s, double blend_s);
 
 }  // namespace evogait::gait

@@ -15,7 +15,7 @@
 
 namespace evogait::sim {
 
-// How the "nao-dc" servo's parameters are drawn (docs/notes/actuator-sources.md §7 gives the
+// How the Nao's hardware is drawn, the "nao-dc" servo's parameters and the inertial unit's (docs/notes/actuator-sources.md §7 gives the
 // ranges' sources): each uniform on [min, max], the rotor inertia times U(1 - s, 1 + s), every
 // leg joint's calibration offset U(-max, max). Drawn only for trials on that servo, from a
 // stream of their own, so the other items are the same draws as without them.
@@ -28,6 +28,11 @@ struct ActuatorRanges {
   double gearbox_efficiency_min = 0.6, gearbox_efficiency_max = 0.8;
   double supply_ratio_min = 0.9, supply_ratio_max = 1.2;
   double calibration_offset_max_deg = 1.0;
+  // The inertial unit (sensors.h; docs/concepts/sensors.md): its delay uniform on [min, max],
+  // each axis's bias U(-max, max).
+  double imu_delay_s_min = 0.01, imu_delay_s_max = 0.03;
+  double gyro_bias_max_rad_per_s = 0.02;
+  double accel_bias_max_mps2 = 0.1;
 };
 
 // One condition's draw of the nao-dc servo's parameters.
@@ -40,6 +45,9 @@ struct ActuatorDraw {
   double gearbox_efficiency = 0.7;
   double supply_ratio = 1.0;
   std::vector<double> calibration_offsets_deg;  // per leg joint, gait order
+  double imu_delay_s = 0.01;
+  std::vector<double> gyro_bias_rad_per_s;  // x, y, z
+  std::vector<double> accel_bias_mps2;      // x, y, z
 };
 
 // The distribution conditions are drawn from. Each condition draws every item independently.
@@ -138,6 +146,10 @@ void Fields(V& v, ActuatorRanges& r) {
   v.Number("supply_ratio_max", r.supply_ratio_max, Between(0.5, 1.5), "Supply voltage over nominal, uniform on [min, max].");
   v.Number("calibration_offset_max_deg", r.calibration_offset_max_deg, Between(0, 10),
            "Each leg joint's encoder offset U(-max, max).");
+  v.Number("imu_delay_s_min", r.imu_delay_s_min, Between(0, 0.2), "The inertial unit's delay, uniform on [min, max].");
+  v.Number("imu_delay_s_max", r.imu_delay_s_max, Between(0, 0.2), "The inertial unit's delay, uniform on [min, max].");
+  v.Number("gyro_bias_max_rad_per_s", r.gyro_bias_max_rad_per_s, Between(0, 1), "Each gyrometer axis's bias U(-max, max).");
+  v.Number("accel_bias_max_mps2", r.accel_bias_max_mps2, Between(0, 5), "Each accelerometer axis's bias U(-max, max).");
 }
 
 template <class V>
@@ -152,6 +164,9 @@ void Fields(V& v, ActuatorDraw& d) {
   v.Number("supply_ratio", d.supply_ratio, Between(0.5, 1.5), "The supply ratio drawn.");
   v.NumberList("calibration_offsets_deg", d.calibration_offsets_deg, fields::List{Between(-10, 10)},
                "Each leg joint's encoder offset drawn, in the gait's joint order.");
+  v.Number("imu_delay_s", d.imu_delay_s, Between(0, 0.2), "The inertial unit's delay drawn.");
+  v.NumberList("gyro_bias_rad_per_s", d.gyro_bias_rad_per_s, fields::List{Between(-1, 1)}, "The gyrometer's bias drawn (x, y, z).");
+  v.NumberList("accel_bias_mps2", d.accel_bias_mps2, fields::List{Between(-5, 5)}, "The accelerometer's bias drawn (x, y, z).");
 }
 
 template <class V>

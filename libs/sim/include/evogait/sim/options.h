@@ -103,6 +103,18 @@ struct ServoOptions {
   std::vector<double> calibration_offsets_deg;  // per leg joint, gait order; empty: none
 };
 
+// What the robot's sensors read (sensors.h; sources and ranges in docs/concepts/sensors.md): the
+// inertial unit in the torso, a gyrometer and an accelerometer at their frames, read at the
+// control rate with Gaussian noise, a constant bias and a delay. Only a feedback gait
+// (gait/controller.h) reads them, so they change no open-loop trial.
+struct SensorOptions {
+  double imu_delay_s = 0.01;             // from the motion to the reading the controller gets
+  double gyro_noise_rad_per_s = 0.005;   // standard deviation per reading, each axis
+  double accel_noise_mps2 = 0.05;        // standard deviation per reading, each axis
+  std::vector<double> gyro_bias_rad_per_s;  // x, y, z; empty: none
+  std::vector<double> accel_bias_mps2;      // x, y, z; empty: none
+};
+
 enum class FitnessPreset {
   kPaper,     // speed combined with lineality and stability by weights; fallen -> 0
   kOriginal,  // the original authors' formula: sqrt(d^3/t) * sqrt(1/deviation) * directionality
@@ -141,6 +153,7 @@ struct TrialOptions {
   std::uint64_t seed = 0;
   PhysicsOptions physics;
   ServoOptions servo;
+  SensorOptions sensors;
   FitnessOptions fitness;
 };
 
@@ -241,6 +254,18 @@ void Fields(V& v, ServoOptions& o) {
 }
 
 template <class V>
+void Fields(V& v, SensorOptions& o) {
+  using fields::Between;
+  v.Number("imu_delay_s", o.imu_delay_s, Between(0, 0.2), "From the torso's motion to the inertial reading the controller gets.");
+  v.Number("gyro_noise_rad_per_s", o.gyro_noise_rad_per_s, Between(0, 1), "The gyrometer's noise, standard deviation per reading and axis.");
+  v.Number("accel_noise_mps2", o.accel_noise_mps2, Between(0, 10), "The accelerometer's noise, standard deviation per reading and axis.");
+  v.NumberList("gyro_bias_rad_per_s", o.gyro_bias_rad_per_s, fields::List{Between(-1, 1)},
+               "The gyrometer's bias on x, y, z (three values); empty: none.");
+  v.NumberList("accel_bias_mps2", o.accel_bias_mps2, fields::List{Between(-5, 5)},
+               "The accelerometer's bias on x, y, z (three values); empty: none.");
+}
+
+template <class V>
 void Fields(V& v, FitnessOptions& o) {
   using fields::Between;
   v.Enum("preset", o.preset, kFitnessPresets,
@@ -267,6 +292,7 @@ void Fields(V& v, TrialOptions& o) {
   v.Unsigned("seed", o.seed, "The trial's random stream (start noise).");
   v.Object("physics", o.physics, "The physics.");
   v.Object("servo", o.servo, "The joint servos.");
+  v.Object("sensors", o.sensors, "The inertial unit a feedback gait reads.");
   v.Object("fitness", o.fitness, "How the indicators become one fitness.");
 }
 

@@ -22,7 +22,7 @@
 
 namespace evogait::store {
 
-inline constexpr std::size_t kGenes = 10;
+inline constexpr std::size_t kGenes = 14;
 
 // The life of an experiment: queued -> running -> completed | cancelled | failed. A failed or
 // interrupted experiment may be resumed (failed -> running).
@@ -55,7 +55,7 @@ struct EvaluationRow {
   std::int64_t experiment_id = 0;
   int generation = 0;
   int individual = 0;
-  std::array<double, kGenes> genes{};  // Table I order (see gait/genome.h)
+  std::array<double, kGenes> genes{};  // gait::GeneSpecs order: Table I, then the feedback gains
   sim::TrialResult result;             // one column per row of sim::kIndicators
   double wall_time_s = 0;
   std::string conditions_json;  // empty for one nominal trial

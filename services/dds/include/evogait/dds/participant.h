@@ -44,13 +44,14 @@ inline std::string Ros2Topic(const std::string& ros_topic) {
   return std::string("rt/").append(ros_topic.size() > 0 && ros_topic[0] == '/' ? ros_topic.substr(1) : ros_topic);
 }
 
+// 6: the feedback model's four gains in GaitGenes and the sensors in TrialOptions;
 // 5: every field typed: the options as the structs of idl/evogait_types.idl, the trajectory
 // and the robust conditions as IDL structs (no JSON strings);
 // 4: a recorded trajectory carries the targets the trial commanded (targets_rad);
 // 3: trial options read with the servo's response time of 2 ms where they name none (a build
 // of version 2 sends none for its one-step law, which a build of version 3 would read as 2 ms);
 // 2: indicators as name/value pairs, error codes, enums.
-inline constexpr unsigned kProtocolVersion = 5;
+inline constexpr unsigned kProtocolVersion = 6;
 
 class Participant {
  public:
