@@ -215,7 +215,7 @@ int RunExport(const sim::SimModel& model, const ExportArgs& a) {
   provenance.commit = evogait::exporter::BuildCommit();
   const std::string text = a.format == "json"  ? evogait::exporter::ToJson(timeline, provenance).dump() + "\n"
                            : a.format == "csv" ? evogait::exporter::ToCsv(timeline, provenance)
-                                               : evogait::exporter::ToNaoqiPython(timeline, provenance);
+                                               : evogait::exporter::ToNaoqiScript(genome, timeline, a.options, provenance);
   if (a.output.empty()) {
     std::cout << text;
   } else {

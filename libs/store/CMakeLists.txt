@@ -13,6 +13,7 @@ set(EVOGAIT_MIGRATIONS
   0011_experiment_leases.sql
   0012_swing_clearance.sql
   0013_feedback_gains.sql
+  0014_centre_of_pressure.sql
 )
 set(migrations_cpp "${CMAKE_CURRENT_BINARY_DIR}/migrations_embedded.cpp")
 set(body "// Generated from db/migrations by libs/store/CMakeLists.txt. Do not edit.\n#include \"migrations.h\"\nnamespace evogait::store {\nconst std::vector<Migration>& Migrations() {\n  static const std::vector<Migration> m = {\n")

@@ -659,7 +659,7 @@ struct Gateway::Impl {
       res.set_content(exporter::ToCsv(timeline, p), kCsv);
     } else {
       res.set_header("Content-Disposition", "attachment; filename=\"evogait-evaluation-" + std::to_string(id) + ".py\"");
-      res.set_content(exporter::ToNaoqiPython(timeline, p), "text/x-python");
+      res.set_content(exporter::ToNaoqiScript(genome, timeline, o, p), "text/x-python");
     }
   }
 

@@ -384,6 +384,11 @@ void RobotApp::Publish(bool new_tick) {
   m.orientation(Quat(imu.orientation));
   m.angular_velocity(Vec(imu.angular_velocity_rad_per_s));
   m.linear_acceleration(Vec(imu.linear_acceleration_mps2));
+  const auto& noise = config_.live.sensors;  // the readings' variances (REP-145: diagonal)
+  const double gv = noise.gyro_noise_rad_per_s * noise.gyro_noise_rad_per_s;
+  const double av = noise.accel_noise_mps2 * noise.accel_noise_mps2;
+  m.angular_velocity_covariance({gv, 0, 0, 0, gv, 0, 0, 0, gv});
+  m.linear_acceleration_covariance({av, 0, 0, 0, av, 0, 0, 0, av});
   dds_->imu.Write(m);
 
   // /tf: the torso in the world, then each body in its parent body (frames named after the

@@ -1,11 +1,13 @@
 // evogait-robot: one live simulated Nao on the DDS domain, in ROS 2's wire conventions.
 //   evogait-robot [--speed K | --lockstep] [--domain N] [--no-cameras] [--engine E]
-//                 [--ball X,Y] [--model FILE.urdf] [--snapshot FILE.png [--camera top|bottom]]
+//                 [--ball X,Y] [--model FILE.urdf] [--options FILE.json]
+//                 [--snapshot FILE.png [--camera top|bottom]]
 // Topics, types, rates, frames and pacing: docs/robot.md. DDS transports come from
 // FASTRTPS_DEFAULT_PROFILES_FILE (config/dds/*.xml); the domain from --domain or ROS_DOMAIN_ID.
 #include <cstdlib>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include "evogait/render/renderer.h"
@@ -67,6 +69,10 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->expected(2);
   cli.add_option("--model", model_path, "robot URDF")->capture_default_str();
+  std::string options_path;
+  cli.add_option("--options", options_path,
+                 "trial options JSON (evogait-sim evaluate's): its physics, servo, sensors and blend_s (e.g. "
+                 "config/physics/nao-dc.json)");
   cli.add_option("--snapshot", snapshot, "write one camera frame as PNG and exit");
   cli.add_option("--camera", camera, "camera of --snapshot")
       ->check(CLI::IsMember({"top", "bottom"}))
@@ -79,6 +85,22 @@ int main(int argc, char** argv) {
   std::shared_ptr<const sim::SimModel> model;
   try {
     config.live.engine = sim::EngineKindFromString(engine, "engine");
+    if (!options_path.empty()) {
+      std::ifstream in(options_path);
+      if (!in) throw Error(ErrorCode::kNotFound, "--options: cannot read " + options_path);
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(in);
+      } catch (const nlohmann::json::exception& e) {
+        throw Error(ErrorCode::kInvalidArgument, "--options: " + options_path + " is not JSON: " + e.what());
+      }
+      const sim::TrialOptions o = sim::TrialOptionsFromJson(j, "options");
+      config.live.physics = o.physics;
+      config.live.servo = o.servo;
+      config.live.sensors = o.sensors;
+      config.live.blend_s = o.blend_s;
+      config.live.seed = o.seed;
+    }
     robot_service::Validate(config);
     model = sim::SimModel::LoadFile(model_path, sim::Scope::kWholeBody);
   } catch (const Error& e) {

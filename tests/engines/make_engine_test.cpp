@@ -164,6 +164,35 @@ TEST_P(EngineTest, ReportsTheRobotsMass) {
 // gravity (no contact forces, so only the servo and the bodies' inertia act) leave the leg
 // joints within 0.01 rad RMS of each other. MuJoCo's velocity actuator under the implicit
 // integrator, used before, left them 0.14 rad apart.
+// Standing still on both feet, the ground's normal forces on the soles carry the robot's
+// weight, shared between the feet, at points on their soles, and the centre of pressure lies
+// between the feet.
+TEST_P(EngineTest, SoleContactsCarryTheWeight) {
+  auto w = Make({});
+  w->Place(gait::NeutralPosture());
+  for (int k = 0; k < 500; ++k) w->Step();  // 1 s
+  const auto contacts = w->SoleContacts();
+  const auto soles = w->Soles();
+  double total = 0.0, cop_y = 0.0;
+  for (std::size_t f = 0; f < 2; ++f) {
+    double foot = 0.0;
+    ASSERT_FALSE(contacts[f].empty()) << f;
+    for (const auto& c : contacts[f]) {
+      foot += c.normal_force_n;
+      cop_y += c.normal_force_n * c.point_m.y();
+      EXPECT_NEAR(c.point_m.z(), 0.0, 0.002);
+      double lo = 1e9, hi = -1e9;
+      for (const auto& corner : soles[f].corners_m) lo = std::min(lo, corner.x()), hi = std::max(hi, corner.x());
+      EXPECT_GE(c.point_m.x(), lo - 0.002);
+      EXPECT_LE(c.point_m.x(), hi + 0.002);
+    }
+    EXPECT_GT(foot, 0.3 * w->TotalMassKg() * 9.81) << f;
+    total += foot;
+  }
+  EXPECT_NEAR(total, w->TotalMassKg() * 9.81, 0.05 * w->TotalMassKg() * 9.81);
+  EXPECT_LT(std::fabs(cop_y / total), 0.02);
+}
+
 TEST(EnginesAgree, JointsFollowTheSameTargetsAlike) {
   PhysicsOptions p;
   p.gravity_mps2 = 0.0;

@@ -317,6 +317,8 @@ TEST(Runner, AnExperimentStoredBeforeTheResponseTimeDefaultResumesOnItsLaw) {
                          "ALTER TABLE evaluations DROP COLUMN ankle_roll_gyro_gain_s; "
                          "ALTER TABLE evaluations DROP COLUMN hip_roll_gyro_gain_s; "
                          "ALTER TABLE evaluations DROP COLUMN heading_gain_per_rad; "
+                         "ALTER TABLE evaluations DROP COLUMN cop_margin_min_m; "
+                         "ALTER TABLE evaluations DROP COLUMN cop_within_share; "
                          "PRAGMA user_version = 9;",  // as schema 9 was
                          nullptr, nullptr, nullptr),
             SQLITE_OK);

@@ -14,6 +14,7 @@
 
 #include "evogait/common/error.h"
 #include "evogait/common/json_fields.h"
+#include "evogait/gait/controller.h"
 
 namespace evogait::exporter {
 namespace {
@@ -197,6 +198,119 @@ def ALProxy(name, ip, port):
     for (std::size_t i = 1; i < times[j].size(); ++i) EXPECT_GT(times[j][i].get<double>(), times[j][i - 1].get<double>());
     EXPECT_EQ(angles[j][17].get<double>(), t.angles_rad[17][j]);  // printed at full precision
   }
+}
+
+namespace {
+
+gait::Genome FeedbackGait() {
+  gait::Genome g = Genome("transfer-response.json");
+  g.frequency_hz = 2.0;
+  g.ankle_pitch_gyro_gain_s = 0.05;
+  g.ankle_roll_gyro_gain_s = -0.04;
+  g.hip_roll_gyro_gain_s = 0.03;
+  g.heading_gain_per_rad = 1.5;
+  return g;
+}
+
+}  // namespace
+
+// A feedback gait's script runs the controller of gait/controller.h: its Controller, fed the
+// same gyro readings at the same times as the C++ one, gives the same targets; it compiles; and
+// against a stand-in NAOqi it reads the gyrometer, commands the 12 leg joints with setAngles
+// every period, and rests at the end. It states the latency it assumes.
+TEST(NaoqiExport, FeedbackScriptRunsTheSameController) {
+  TempDir dir;
+  const gait::Genome g = FeedbackGait();
+  ExportOptions o;
+  o.duration_s = 0.3;
+  const auto t = ExportTimeline(Nao(), g, o);
+  Provenance p{gait::ToJson(g), "feedback", 5, "abc123"};
+  const std::string script = ToNaoqiScript(g, t, o, p);
+  EXPECT_NE(script.find("ALMotion.setAngles"), std::string::npos);
+  EXPECT_NE(script.find("Assumed latency from the robot's motion to the joints acting: 40 ms"), std::string::npos);
+  std::ofstream((dir.path / "gait.py").string()) << script;
+  ASSERT_EQ(Shell("python3 -m py_compile " + (dir.path / "gait.py").string()), 0);
+
+  // The same readings into both controllers: a gyro that turns and rocks.
+  std::ofstream((dir.path / "same.py").string()) << R"(import json, math, sys
+sys.path.insert(0, ".")
+import gait
+c = gait.Controller()
+out = []
+for k in range(300):
+    t = 0.01 * k
+    gyro = [0.3 * math.sin(5.0 * t), -0.4 * math.cos(3.0 * t), 0.2]
+    out.append(c.targets(t, 0.0 if k == 0 else 0.01, gyro))
+json.dump(out, open("same.json", "w"))
+)";
+  ASSERT_EQ(Shell("cd " + dir.path.string() + " && python3 same.py"), 0);
+  const auto py = nlohmann::json::parse(ReadText((dir.path / "same.json").string()));
+  gait::GaitController c(g, o.blend_s);
+  ASSERT_EQ(py.size(), 300u);
+  for (int k = 0; k < 300; ++k) {
+    const double time = 0.01 * k;
+    const gait::GyroReading gyro{{0.3 * std::sin(5.0 * time), -0.4 * std::cos(3.0 * time), 0.2}};
+    const gait::LegTargets q = c.Targets(time, k == 0 ? 0.0 : 0.01, gyro);
+    for (std::size_t j = 0; j < gait::kLegJointCount; ++j)
+      ASSERT_NEAR(py[static_cast<std::size_t>(k)][j].get<double>(), q[j], 1e-12) << "tick " << k << " joint " << j;
+  }
+  EXPECT_NE(c.heading_rad(), 0.0);
+
+  std::ofstream((dir.path / "naoqi.py").string()) << R"(import json, os
+CALLS = []
+class _Proxy(object):
+    def __init__(self, name, ip, port):
+        self.name = name
+    def __getattr__(self, method):
+        def call(*args):
+            CALLS.append([self.name, method, list(args)])
+            with open(os.path.join(os.path.dirname(__file__), "calls.json"), "w") as f:
+                json.dump(CALLS, f)
+            if method == "getListData":
+                return [0.01] * len(args[0])
+        return call
+def ALProxy(name, ip, port):
+    return _Proxy(name, ip, port)
+)";
+  ASSERT_EQ(Shell("cd " + dir.path.string() + " && python3 gait.py --ip 10.0.0.2 > out.txt"), 0);
+  const auto calls = nlohmann::json::parse(ReadText((dir.path / "calls.json").string()));
+  int set_angles = 0, gyro_reads = 0;
+  for (const auto& call : calls) {
+    if (call[1] == "setAngles") {
+      ++set_angles;
+      EXPECT_EQ(call[2][0].size(), 12u);
+      EXPECT_EQ(call[2][1].size(), 12u);
+    }
+    if (call[1] == "getListData" && call[2][0][0].get<std::string>().find("Gyroscope") != std::string::npos) ++gyro_reads;
+  }
+  EXPECT_GE(set_angles, 3);  // 0.3 s at 50 Hz; a slow machine keeps fewer periods
+  EXPECT_EQ(gyro_reads, set_angles);
+  EXPECT_EQ(calls.back()[1], "rest");
+}
+
+// A gait faster than the loop can sample (20 per cycle at 50 Hz: 2.5 Hz) is refused, naming both
+// rates; so is a loop faster than the robot holds. The open-loop gait keeps its timeline script.
+TEST(NaoqiExport, FeedbackScriptRefusesALoopTheRobotCannotHold) {
+  gait::Genome g = FeedbackGait();
+  ExportOptions o;
+  o.duration_s = 0.5;
+  const auto t = ExportTimeline(Nao(), g, o);
+  Provenance p{gait::ToJson(g), "feedback", 5, "abc123"};
+  FeedbackLoop slow;
+  slow.loop_rate_hz = 30.0;  // 2 Hz needs 40 Hz
+  try {
+    ToNaoqiFeedbackPython(g, t, o, slow, p);
+    FAIL() << "a 30 Hz loop for a 2 Hz gait was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("needs a loop of 40 Hz"), std::string::npos) << e.what();
+  }
+  FeedbackLoop fast;
+  fast.loop_rate_hz = 100.0;
+  EXPECT_THROW(ToNaoqiFeedbackPython(g, t, o, fast, p), Error);
+  gait::Genome open = g;
+  open.ankle_pitch_gyro_gain_s = open.ankle_roll_gyro_gain_s = open.hip_roll_gyro_gain_s = open.heading_gain_per_rad = 0.0;
+  EXPECT_NE(ToNaoqiScript(open, ExportTimeline(Nao(), open, o), o, p).find("angleInterpolation(NAMES, ANGLES, TIMES"),
+            std::string::npos);
 }
 
 }  // namespace evogait::exporter

@@ -621,7 +621,7 @@ TEST_F(GatewayTest, EvaluationsCsv) {
             "lateral_deviation_m,"
             "accumulated_deviation_m,fell,fall_time_s,gait_time_s,sim_time_s,max_tilt_deg,"
             "min_torso_height_m,physics_steps,foot_slip_mps,flight_share,step_frequency_hz,step_length_m,"
-            "swing_clearance_m,"
+            "swing_clearance_m,cop_margin_min_m,cop_within_share,"
             "mechanical_work_j,cost_of_transport,fitness,"
             "wall_time_s,worker,created_at");
   std::vector<std::string> rows;

@@ -173,3 +173,36 @@ TEST(Artefacts, SwingClearanceIsTheMedianStepsHighestLift) {
 }
 
 }  // namespace evogait::sim
+
+namespace evogait::sim {
+
+// Inside a 0.1 x 0.05 rectangle the signed distance is the nearest edge's; outside it is
+// negative; two points (one foot's edge) have no inside.
+TEST(CentreOfPressure, SignedDistanceToTheHull) {
+  const std::vector<std::array<double, 2>> box = {{0, 0}, {0.1, 0}, {0.1, 0.05}, {0, 0.05}, {0.05, 0.02}};
+  EXPECT_NEAR(SignedDistanceToHull({0.05, 0.025}, box), 0.025, 1e-12);
+  EXPECT_NEAR(SignedDistanceToHull({0.09, 0.025}, box), 0.01, 1e-12);
+  EXPECT_NEAR(SignedDistanceToHull({0.13, 0.025}, box), -0.03, 1e-12);
+  EXPECT_NEAR(SignedDistanceToHull({0.13, 0.09}, box), -0.05, 1e-12);  // to the corner (0.1, 0.05)
+  EXPECT_LT(SignedDistanceToHull({0.05, 0.0}, {{0, 0}, {0.1, 0}}), 0.0 + 1e-12);
+}
+
+// Samples off the ground (less than a tenth of the weight) are not counted; the share counts
+// samples at least 5 mm inside, the minimum is the least margin.
+TEST(CentreOfPressure, MarginAndShareOverTheTimeOnTheGround) {
+  CopAccumulator acc(50.0);  // weight 50 N: counted from 5 N
+  const std::vector<std::array<double, 2>> sole = {{0, 0}, {0.1, 0}, {0.1, 0.05}, {0, 0.05}};
+  acc.Add({{{0.05, 0.025}}, {40.0}, sole});                      // centre: 25 mm inside
+  acc.Add({{{0.0, 0.01}, {0.004, 0.03}}, {10.0, 10.0}, sole});   // CoP (0.002, 0.02): 2 mm
+  acc.Add({{{0.05, 0.025}}, {4.0}, sole});                       // off the ground: not counted
+  Indicators ind;
+  acc.Finish(ind);
+  EXPECT_NEAR(ind.cop_margin_min_m, 0.002, 1e-12);
+  EXPECT_NEAR(ind.cop_within_share, 0.5, 1e-12);
+  Indicators none;
+  CopAccumulator(50.0).Finish(none);
+  EXPECT_EQ(none.cop_margin_min_m, 0.0);
+  EXPECT_EQ(none.cop_within_share, 0.0);
+}
+
+}  // namespace evogait::sim

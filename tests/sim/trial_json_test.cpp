@@ -28,9 +28,13 @@ TEST(TrialJson, ResultHasEveryIndicator) {
   r.fitness = 0.0;
   r.sim_time_s = 3.5;
   r.physics_steps = 1750;
+  r.indicators.cop_margin_min_m = 0.0078125;
+  r.indicators.cop_within_share = 0.875;
   const auto j = ToJson(r);
-  // All nineteen indicators by name, with the values set above, and nothing else.
-  EXPECT_EQ(j.size(), 19u) << j.dump();
+  // All twenty-one indicators by name, with the values set above, and nothing else.
+  EXPECT_EQ(j.size(), 21u) << j.dump();
+  EXPECT_EQ(j["cop_margin_min_m"].get<double>(), 0.0078125);
+  EXPECT_EQ(j["cop_within_share"].get<double>(), 0.875);
   EXPECT_EQ(j["swing_clearance_m"].get<double>(), 0.0234375);
   EXPECT_EQ(j["distance_m"].get<double>(), 1.0 / 3.0);
   EXPECT_EQ(j["speed_mps"].get<double>(), 0.125);

@@ -48,7 +48,7 @@ nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome,
                                            static_cast<int>(model.tree().bodies.size()), options.duration_s,
                                            options.servo.model == ServoModel::kNaoDc);
   std::vector<double> speed, lateral, lateral_ratio, slip, slip_ratio, flight, steps, step_length, clearance, cost,
-      tilt_margin, height_margin;
+      tilt_margin, height_margin, cop_margin, cop_within;
   int survived = 0;
   nlohmann::json per = nlohmann::json::array();
   for (const auto& c : conditions) {
@@ -65,6 +65,8 @@ nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome,
     steps.push_back(i.step_frequency_hz);
     step_length.push_back(i.step_length_m);
     clearance.push_back(i.swing_clearance_m);
+    cop_margin.push_back(i.cop_margin_min_m);
+    cop_within.push_back(i.cop_within_share);
     cost.push_back(i.cost_of_transport);
     tilt_margin.push_back(options.fall_tilt_deg - i.max_tilt_deg);
     height_margin.push_back(i.min_torso_height_m - options.fall_torso_height_m);
@@ -86,6 +88,8 @@ nlohmann::json ValidateGenome(const SimModel& model, const gait::Genome& genome,
           {"step_frequency_hz", dist(steps)},
           {"step_length_m", dist(step_length)},
           {"swing_clearance_m", dist(clearance)},
+          {"cop_margin_min_m", dist(cop_margin)},
+          {"cop_within_share", dist(cop_within)},
           {"cost_of_transport", dist(cost)},
           {"tilt_margin_deg", dist(tilt_margin)},
           {"torso_height_margin_m", dist(height_margin)},

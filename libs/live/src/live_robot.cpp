@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include "evogait/common/error.h"
@@ -31,6 +32,7 @@ void Validate(const LiveOptions& options) {
   t.physics = options.physics;
   t.servo = options.servo;
   t.blend_s = options.blend_s;
+  t.sensors = options.sensors;
   sim::Validate(t);
 }
 
@@ -62,8 +64,11 @@ void LiveRobot::Place() {
     rate_rad_per_s_[b] = model_->limits()[b].velocity_rad_per_s;
   head_velocity_.reset();
   gait_.reset();
-  last_velocity_ = engine_->TorsoLinearVelocity();
-  acceleration_.setZero();
+  const double slope = options_.physics.slope_deg * std::numbers::pi / 180.0;
+  const Eigen::Vector3d gravity(-options_.physics.gravity_mps2 * std::sin(slope), 0.0,
+                                -options_.physics.gravity_mps2 * std::cos(slope));
+  imu_.emplace(options_.sensors, sim::SensorSeed(options_.seed), period_s_, gravity);
+  reading_ = imu_->Read(engine_->TorsoPose());
 }
 
 int LiveRobot::Body(const std::string& joint) const {
@@ -147,7 +152,7 @@ void LiveRobot::StartGait(const gait::Genome& genome) {
   } catch (const Error& e) {
     throw Error(e.code(), std::string("gait command: ") + e.what());
   }
-  gait_ = Gait{gait::MakePattern(genome), ticks_};
+  gait_ = Gait{gait::GaitController(genome, options_.blend_s), ticks_};
 }
 
 void LiveRobot::StopGait() {
@@ -185,7 +190,9 @@ void LiveRobot::Tick() {
   }
   if (gait_) {
     const double t = static_cast<double>(ticks_ - gait_->start_tick) * dt;
-    const gait::LegTargets legs = gait::BlendedTargets(gait_->pattern, t, options_.blend_s);
+    gait::GyroReading gyro;
+    for (int i = 0; i < 3; ++i) gyro.rate_rad_per_s[static_cast<std::size_t>(i)] = reading_.gyro_rad_per_s[i];
+    const gait::LegTargets legs = gait_->controller.Targets(t, ticks_ == gait_->start_tick ? 0.0 : dt, gyro);
     for (std::size_t j = 0; j < gait::kLegJointCount; ++j) {
       const int b = model_->body_of_leg_joint()[j];
       if (b <= 0) continue;
@@ -197,9 +204,7 @@ void LiveRobot::Tick() {
   engine_->SetBodyTargets(target_);
   for (long long s = 0; s < steps_per_tick_; ++s) engine_->Step();
   ++ticks_;
-  const Eigen::Vector3d v = engine_->TorsoLinearVelocity();
-  acceleration_ = (v - last_velocity_) / dt;
-  last_velocity_ = v;
+  reading_ = imu_->Read(engine_->TorsoPose());
 }
 
 JointStates LiveRobot::Joints() const {
@@ -218,12 +223,10 @@ JointStates LiveRobot::Joints() const {
 
 ImuReading LiveRobot::Imu() const {
   const Eigen::Isometry3d torso = engine_->TorsoPose();
-  const Eigen::Matrix3d world_to_torso = torso.linear().transpose();
   ImuReading r;
   r.orientation = Eigen::Quaterniond(torso.linear()).normalized();
-  r.angular_velocity_rad_per_s = world_to_torso * engine_->TorsoAngularVelocity();
-  const Eigen::Vector3d up(0.0, 0.0, options_.physics.gravity_mps2);
-  r.linear_acceleration_mps2 = world_to_torso * (acceleration_ + up);
+  r.angular_velocity_rad_per_s = reading_.gyro_rad_per_s;
+  r.linear_acceleration_mps2 = reading_.accel_mps2;
   return r;
 }
 

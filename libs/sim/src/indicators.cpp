@@ -1,6 +1,7 @@
 #include "evogait/sim/indicators.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numbers>
 
@@ -102,6 +103,64 @@ void ArtefactAccumulator::Finish(Indicators& ind) const {
     const std::size_t n = c.size();
     ind.swing_clearance_m = n % 2 == 1 ? c[n / 2] : 0.5 * (c[n / 2 - 1] + c[n / 2]);
   }
+}
+
+double SignedDistanceToHull(const std::array<double, 2>& p, std::vector<std::array<double, 2>> pts) {
+  using P = std::array<double, 2>;
+  auto cross = [](const P& o, const P& a, const P& b) { return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]); };
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  std::vector<P> hull;  // Andrew's monotone chain, counter-clockwise
+  if (pts.size() < 3) {
+    hull = pts;
+  } else {
+    hull.resize(2 * pts.size());
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+      hull[k++] = pts[i];
+    }
+    for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+      while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+      hull[k++] = pts[i];
+    }
+    hull.resize(k - 1);
+  }
+  if (hull.empty()) return -std::numeric_limits<double>::max();
+  auto segment = [&](const P& a, const P& b) {  // distance from p to the segment ab
+    const double dx = b[0] - a[0], dy = b[1] - a[1];
+    const double len2 = dx * dx + dy * dy;
+    const double u = len2 > 0 ? std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2, 0.0, 1.0) : 0.0;
+    return std::hypot(p[0] - a[0] - u * dx, p[1] - a[1] - u * dy);
+  };
+  double d = std::numeric_limits<double>::max();
+  bool inside = hull.size() >= 3;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const P& a = hull[i];
+    const P& b = hull[(i + 1) % hull.size()];
+    d = std::min(d, segment(a, b));
+    if (cross(a, b, p) < 0) inside = false;
+  }
+  return inside ? d : -d;
+}
+
+void CopAccumulator::Add(const CopSample& s) {
+  double f = 0.0, x = 0.0, y = 0.0;
+  for (std::size_t i = 0; i < s.points_xy_m.size(); ++i) {
+    f += s.normal_forces_n[i];
+    x += s.normal_forces_n[i] * s.points_xy_m[i][0];
+    y += s.normal_forces_n[i] * s.points_xy_m[i][1];
+  }
+  if (f < min_force_n_ || f <= 0.0) return;
+  const double margin = SignedDistanceToHull({x / f, y / f}, s.support_xy_m);
+  min_margin_m_ = samples_ == 0 ? margin : std::min(min_margin_m_, margin);
+  ++samples_;
+  if (margin >= inner_margin_m_) ++within_;
+}
+
+void CopAccumulator::Finish(Indicators& ind) const {
+  ind.cop_margin_min_m = samples_ > 0 ? min_margin_m_ : 0.0;
+  ind.cop_within_share = samples_ > 0 ? static_cast<double>(within_) / static_cast<double>(samples_) : 0.0;
 }
 
 void EnergyAccumulator::Add(const double* torque_n_m, const double* speed_rad_per_s, std::size_t joints,

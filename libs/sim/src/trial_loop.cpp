@@ -104,6 +104,21 @@ TrialResult RunTrial(Engine& world, const gait::Genome& genome, const TrialOptio
     artefacts.Add(t, s[0], s[1]);
   };
   sample_soles(0.0);
+  CopAccumulator cop(world.TotalMassKg() * options.physics.gravity_mps2);
+  auto sample_cop = [&] {
+    const auto contacts = world.SoleContacts();
+    const auto soles = world.Soles();
+    CopSample c;
+    for (std::size_t k = 0; k < 2; ++k) {
+      if (contacts[k].empty()) continue;
+      for (const auto& p : contacts[k]) {
+        c.points_xy_m.push_back({p.point_m.x(), p.point_m.y()});
+        c.normal_forces_n.push_back(p.normal_force_n);
+      }
+      for (const auto& corner : soles[k].corners_m) c.support_xy_m.push_back({corner.x(), corner.y()});
+    }
+    cop.Add(c);
+  };
   in_gait = true;
   const auto& push = options.physics;
   const long long ticks = std::max(1LL, StepsFor(options.duration_s, tick_s));
@@ -123,10 +138,12 @@ TrialResult RunTrial(Engine& world, const gait::Genome& genome, const TrialOptio
     for (long long s = 0; s < steps_per_tick; ++s) advance();
     acc.Add(world.Torso(static_cast<double>(k + 1) * tick_s));
     sample_soles(static_cast<double>(k + 1) * tick_s);
+    sample_cop();
   }
 
   result.indicators = acc.Finish();
   artefacts.Finish(result.indicators);
+  cop.Finish(result.indicators);
   energy.Finish(result.indicators, world.TotalMassKg(), options.physics.gravity_mps2);
   result.fitness = Fitness(result.indicators, options.fitness, options.duration_s);
   result.sim_time_s = world.time_s();

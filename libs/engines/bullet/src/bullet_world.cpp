@@ -493,4 +493,34 @@ std::array<BulletWorld::SoleState, 2> BulletWorld::Soles() const {
   return out;
 }
 
+// The normal impulse the solver applied at each contact point of a sole's collider over the
+// last step, over the step: the point's normal force.
+std::array<std::vector<sim::Engine::ContactPoint>, 2> BulletWorld::SoleContacts() const {
+  auto& im = *impl_;
+  std::array<std::vector<ContactPoint>, 2> out;
+  const int feet[2] = {im.model.left_sole().body - 1, im.model.right_sole().body - 1};
+  btDispatcher* d = im.world.getDispatcher();
+  for (int m = 0; m < d->getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
+    for (int side = 0; side < 2; ++side) {
+      const btCollisionObject* robot = side == 0 ? pm->getBody0() : pm->getBody1();
+      const btCollisionObject* other = side == 0 ? pm->getBody1() : pm->getBody0();
+      if (other != im.ground.get()) continue;
+      const auto* link = btMultiBodyLinkCollider::upcast(robot);
+      if (!link) continue;
+      for (int k = 0; k < 2; ++k) {
+        if (link->m_link != feet[k]) continue;
+        for (int c = 0; c < pm->getNumContacts(); ++c) {
+          const btManifoldPoint& p = pm->getContactPoint(c);
+          if (p.getDistance() > 0.0f || p.getAppliedImpulse() <= 0.0f) continue;
+          const btVector3 w = side == 0 ? p.getPositionWorldOnA() : p.getPositionWorldOnB();
+          out[static_cast<std::size_t>(k)].push_back(
+              {Eigen::Vector3d(w.x(), w.y(), w.z()), p.getAppliedImpulse() / im.physics.time_step_s});
+        }
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace evogait::bullet

@@ -292,6 +292,25 @@ class MujocoWorld : public sim::Engine {
     return out;
   }
 
+  // Each contact between a sole's geom and the world's, with its normal force (mj_contactForce's
+  // first component, in the contact frame).
+  std::array<std::vector<ContactPoint>, 2> SoleContacts() const override {
+    std::array<std::vector<ContactPoint>, 2> out;
+    const int feet[2] = {mj_body_[static_cast<std::size_t>(model_.left_sole().body)],
+                         mj_body_[static_cast<std::size_t>(model_.right_sole().body)]};
+    for (int i = 0; i < d_->ncon; ++i) {
+      const mjContact& c = d_->contact[i];
+      const int b1 = m_->geom_bodyid[c.geom1], b2 = m_->geom_bodyid[c.geom2];
+      for (std::size_t k = 0; k < 2; ++k) {
+        if (!((b1 == feet[k] && b2 == 0) || (b2 == feet[k] && b1 == 0))) continue;
+        mjtNum f[6];
+        mj_contactForce(m_, d_, i, f);
+        if (f[0] > 0.0) out[k].push_back({Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]), f[0]});
+      }
+    }
+    return out;
+  }
+
   double TotalMassKg() const override { return mj_getTotalmass(m_); }
 
   void SetTorsoForce(double fx_n, double fy_n) override {

@@ -56,6 +56,34 @@ struct Provenance {
 // ALMotion.angleInterpolation(names, angleLists, timeLists, True), returns to standing and
 // rests. Usage: python gait.py --ip ROBOT_IP [--port 9559].
 std::string ToNaoqiPython(const JointTimeline& t, const Provenance& p);
+// A feedback gait (gait::ClosedLoop) runs its controller on the robot instead: the loop of
+// gait/controller.h, transcribed to Python (the same equations, in the same order; a test runs
+// both on the same readings), reading the gyrometer through ALMemory and commanding the leg
+// joints with ALMotion.setAngles at loop_rate_hz.
+struct FeedbackLoop {
+  // The fastest loop the script holds on the robot: a Python loop on the Nao's CPU, with one
+  // ALMemory read and one setAngles per period, keeps 50 Hz (ALMotion itself runs every 10 ms).
+  static constexpr double kMaxLoopRateHz = 50.0;
+  // A gait cycle is sampled at least this many times, so that setAngles' steps follow the sine.
+  static constexpr double kSamplesPerCycle = 20.0;
+  double loop_rate_hz = 50.0;
+  // What the script assumes between the robot's motion and the joint acting on a command: the
+  // inertial reading through ALMemory (one DCM cycle, 10 ms), a setAngles reaching the motor
+  // board (ALMotion's and the DCM's cycles, 20 ms), and half a loop period on average.
+  double sensor_latency_s = 0.01;
+  double command_latency_s = 0.02;
+  double AssumedLatencyS() const { return sensor_latency_s + command_latency_s + 0.5 / loop_rate_hz; }
+};
+// The loop rate a gait needs: kSamplesPerCycle per gait cycle.
+double RequiredLoopRateHz(const gait::Genome& genome);
+// Throws Error(kInvalidArgument) when the loop rate is above kMaxLoopRateHz, or the gait needs a
+// faster loop than loop_rate_hz (naming both rates).
+std::string ToNaoqiFeedbackPython(const gait::Genome& genome, const JointTimeline& nominal, const ExportOptions& options,
+                                  const FeedbackLoop& loop, const Provenance& p);
+// The script for this genome: the feedback loop for a feedback gait, the timeline otherwise.
+std::string ToNaoqiScript(const gait::Genome& genome, const JointTimeline& timeline, const ExportOptions& options,
+                          const Provenance& p);
+
 // {"provenance": {...}, "names": [...], "times_s": [...], "angles_rad": [[12 per time]...]}
 nlohmann::json ToJson(const JointTimeline& t, const Provenance& p);
 // A header line "time_s,<12 names>", then one line per sample; provenance in '#' comments.

@@ -8,8 +8,9 @@
 //    (one motor drives both on the Nao); a command naming only RHipYawPitch drives both.
 //  - CommandHead: HeadYaw and HeadPitch in position mode (full speed) or velocity mode (rad/s,
 //    held until the next head command, stopping at the joint limits).
-//  - StartGait / StopGait: the paper's CPG on the legs (cpg.h), blending in from the neutral
-//    posture over blend_s as a trial does; stopping returns the legs to the neutral posture.
+//  - StartGait / StopGait: the gait controller on the legs (gait/controller.h: the paper's CPG,
+//    or the CPG with feedback reading the inertial unit), blending in from the neutral posture
+//    over blend_s as a trial does; stopping returns the legs to the neutral posture.
 //  - Reset: a fresh engine with the robot standing in the neutral posture at the origin.
 //
 // A refused command throws Error(kInvalidArgument) with the reason and changes nothing.
@@ -23,10 +24,12 @@
 #include <string>
 #include <vector>
 
+#include "evogait/gait/controller.h"
 #include "evogait/gait/cpg.h"
 #include "evogait/gait/genome.h"
 #include "evogait/sim/engine.h"
 #include "evogait/sim/options.h"
+#include "evogait/sim/sensors.h"
 #include "evogait/sim/sim_model.h"
 
 namespace evogait::live {
@@ -36,6 +39,8 @@ struct LiveOptions {
   sim::PhysicsOptions physics;
   sim::ServoOptions servo;  // servo.control_rate_hz is the control rate (100 Hz by default)
   double blend_s = 1.0;     // a gait blends in from the neutral posture over this gait time
+  sim::SensorOptions sensors;  // the inertial unit (sim/sensors.h), read every tick
+  std::uint64_t seed = 0;      // its noise's stream (sim::SensorSeed)
 };
 // Throws Error(kInvalidArgument) naming the bad field.
 void Validate(const LiveOptions& options);
@@ -50,7 +55,9 @@ struct JointStates {
   std::vector<double> position_rad, velocity_rad_per_s, effort_n_m;
 };
 
-// What an IMU in the torso measures, in the torso frame (x forward, y left, z up).
+// What the IMU in the torso measures, in the torso frame (x forward, y left, z up): the
+// inertial unit of sim/sensors.h (noise, bias and delay as the options say) and the torso's
+// orientation (the Nao's inertial board computes its angles itself).
 struct ImuReading {
   Eigen::Quaterniond orientation;              // torso in the world
   Eigen::Vector3d angular_velocity_rad_per_s;  // torso frame
@@ -100,12 +107,12 @@ class LiveRobot {
   int head_yaw_ = -1, head_pitch_ = -1, l_hip_yaw_ = -1, r_hip_yaw_ = -1;
   std::optional<std::array<double, 2>> head_velocity_;  // yaw, pitch (rad/s)
   struct Gait {
-    gait::GaitPattern pattern;
+    gait::GaitController controller;
     long long start_tick;
   };
   std::optional<Gait> gait_;
-  Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d acceleration_ = Eigen::Vector3d::Zero();  // world, of the torso's COM
+  std::optional<sim::Imu> imu_;
+  sim::ImuSample reading_;  // the inertial unit's reading after the last tick
 };
 
 }  // namespace evogait::live

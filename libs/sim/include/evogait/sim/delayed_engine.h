@@ -29,6 +29,7 @@ class DelayedEngine : public Engine {
   gait::LegTargets JointSpeeds() const override { return inner_->JointSpeeds(); }
   gait::LegTargets MotorTorques() const override { return inner_->MotorTorques(); }
   std::array<SoleState, 2> Soles() const override { return inner_->Soles(); }
+  std::array<std::vector<ContactPoint>, 2> SoleContacts() const override { return inner_->SoleContacts(); }
   double TotalMassKg() const override { return inner_->TotalMassKg(); }
   void SetTorsoForce(double fx_n, double fy_n) override { inner_->SetTorsoForce(fx_n, fy_n); }
   void SetBodyTargets(const std::vector<double>& targets_rad) override;

@@ -43,6 +43,13 @@ class Engine {
     std::array<Eigen::Vector3d, 4> corners_m;
   };
   virtual std::array<SoleState, 2> Soles() const = 0;
+  // The ground's contacts on each sole (left, right) in the last step: world points and the
+  // normal force at each (N).
+  struct ContactPoint {
+    Eigen::Vector3d point_m;
+    double normal_force_n;
+  };
+  virtual std::array<std::vector<ContactPoint>, 2> SoleContacts() const = 0;
   // Mass of the simulated robot (kg), with the options' mass scales.
   virtual double TotalMassKg() const = 0;
   // A horizontal force (N, world frame) on the torso during the following steps until changed.

@@ -49,6 +49,9 @@ struct Indicators {
   double step_frequency_hz = 0.0;  // steps per second of gait time
   double step_length_m = 0.0;      // distance_m per step (0 without steps)
   double swing_clearance_m = 0.0;  // median over the steps of the swing sole's highest lift (0 without)
+  // The centre of pressure (CopAccumulator).
+  double cop_margin_min_m = 0.0;   // its least distance inside the support polygon while standing on it
+  double cop_within_share = 0.0;   // share of that time with the CoP at least 5 mm inside
   // Energy (EnergyAccumulator).
   double mechanical_work_j = 0.0;  // positive work of the joint motors over the gait
   double cost_of_transport = 0.0;  // mechanical_work_j / (m g max(distance_m, 0.01 m))
@@ -89,6 +92,37 @@ class ArtefactAccumulator {
   double last_t_ = 0.0;
   SoleSample last_[2]{};
   double slip_m_ = 0.0, contact_s_ = 0.0, flight_s_ = 0.0, total_s_ = 0.0;
+};
+
+// The centre of pressure inside the support polygon, sampled at the control rate from the
+// ground's contact forces on the soles. At each sample with the robot on the ground (the normal
+// forces add up to at least a tenth of its weight): CoP = sum f_i p_i / sum f_i over the contact
+// points (ground x, y); the support polygon is the convex hull of the bottom corners of the
+// soles that carry any force; the margin is the CoP's signed distance to the polygon's boundary
+// (> 0 inside). cop_margin_min_m is the least margin, cop_within_share the share of those
+// samples with a margin of at least inner_margin_m (a foot on its edge is tipping, not standing).
+// With no such sample both are 0.
+struct CopSample {
+  std::vector<std::array<double, 2>> points_xy_m;  // contact points
+  std::vector<double> normal_forces_n;             // one per point
+  std::vector<std::array<double, 2>> support_xy_m;  // corners of the soles in contact
+};
+// Signed distance of p to the convex hull of `points` (> 0 inside). A hull of fewer than three
+// points (a segment or a point) has no inside: the distance is negative.
+double SignedDistanceToHull(const std::array<double, 2>& p, std::vector<std::array<double, 2>> points);
+
+class CopAccumulator {
+ public:
+  explicit CopAccumulator(double weight_n, double inner_margin_m = 0.005)
+      : min_force_n_(0.1 * weight_n), inner_margin_m_(inner_margin_m) {}
+  void Add(const CopSample& s);
+  void Finish(Indicators& ind) const;
+
+ private:
+  double min_force_n_;
+  double inner_margin_m_;
+  long long samples_ = 0, within_ = 0;
+  double min_margin_m_ = 0.0;
 };
 
 // Mechanical work of the joint motors: the integral over the gait of sum_j max(0, tau_j w_j), the

@@ -35,6 +35,7 @@ class BulletWorld : public sim::Engine {
   gait::LegTargets JointSpeeds() const override;
   gait::LegTargets MotorTorques() const override;
   std::array<sim::Engine::SoleState, 2> Soles() const override;
+  std::array<std::vector<sim::Engine::ContactPoint>, 2> SoleContacts() const override;
   double TotalMassKg() const override;
   void SetTorsoForce(double fx_n, double fy_n) override;
   void SetBodyTargets(const std::vector<double>& targets_rad) override;
