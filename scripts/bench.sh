@@ -19,7 +19,7 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 EVOGAIT_PACKAGES+=(python3)
 
-learning=0 robustness=0 physics=0 dashboard=0 only_robustness=0
+learning=0 robustness=0 physics=0 dashboard=0 only_robustness=0 sensitivity=0
 for a in "$@"; do
   case "$a" in
     --learning) learning=1 ;;
@@ -28,7 +28,8 @@ for a in "$@"; do
     --all) learning=1 robustness=1 ;;
     --physics) physics=1 ;;
     --dashboard) dashboard=1 ;;
-    *) echo "usage: scripts/bench.sh [--learning] [--robustness] [--all] | --robustness-only | --physics | --dashboard" >&2; exit 2 ;;
+    --sensitivity) sensitivity=1 ;;
+    *) echo "usage: scripts/bench.sh [--learning] [--robustness] [--all] | --robustness-only | --physics | --dashboard | --sensitivity" >&2; exit 2 ;;
   esac
 done
 
@@ -100,6 +101,70 @@ open(doc, "w").write(text)
 PY
   log "dashboard table rewritten in docs/dashboard.md (raw output in $out)"
   log_run --dashboard
+  exit 0
+fi
+
+if [ "$sensitivity" = 1 ]; then
+  # config/genomes/champion.json and the best open-loop gait on the nao-dc servo, each setting
+  # held at one value while the conditions draw the rest (10 conditions of seed 3000), in both
+  # engines: delay 0-40 ms, the motor board's gain x 0.5 / 1 / 1.5, backlash 0 / 1 / 2 degrees.
+  log "sensitivity (evogait-sim validate --conditions 10 --seed 3000 on nao-dc, $(nproc) at a time)"
+  python3 - "$out" <<'PY'
+import json, os, sys
+out = sys.argv[1]
+settings = [("delay_ms", v, {"servo": {"model": "nao-dc", "transport_delay_s": v / 1000}},
+             {"actuator": {"transport_delay_s_min": v / 1000, "transport_delay_s_max": v / 1000}}) for v in (0, 10, 20, 30, 40)]
+settings += [("gain_x", v, {"servo": {"model": "nao-dc", "transport_delay_s": 0.01, "board_gain_per_rad": 8.0 * v}},
+              {"servo_gain_spread": 0.0}) for v in (0.5, 1.0, 1.5)]
+settings += [("backlash_deg", v, {"servo": {"model": "nao-dc", "transport_delay_s": 0.01, "backlash_deg": v}},
+              {"actuator": {"backlash_deg_min": v, "backlash_deg_max": v}}) for v in (0, 1, 2)]
+for name, v, options, ranges in settings:
+    json.dump(options, open(os.path.join(out, f"sens-{name}-{v}.options.json"), "w"))
+    json.dump(ranges, open(os.path.join(out, f"sens-{name}-{v}.ranges.json"), "w"))
+PY
+  for g in champion transfer-response; do
+    for f in "$out"/sens-*.options.json; do
+      s=$(basename "$f" .options.json)
+      for engine in bullet mujoco; do
+        pool_run "$bin/evogait-sim" validate --genome "$EVOGAIT_ROOT/config/genomes/$g.json" --options "$f" \
+          --ranges "$out/$s.ranges.json" --engine "$engine" --conditions 10 --seed 3000 > "$out/$s.$g.$engine.json"
+      done
+    done
+  done
+  pool_wait
+  python3 - "$out" "$EVOGAIT_ROOT/docs/benchmarks.md" "$machine" <<'PY'
+import glob, json, os, re, sys
+out, doc, machine = sys.argv[1:4]
+rows = {}
+for f in glob.glob(os.path.join(out, "sens-*.*.*.json")):
+    base = os.path.basename(f)[len("sens-"):-len(".json")]
+    setting, gait, engine = base.rsplit(".", 2)
+    name, value = setting.rsplit("-", 1)
+    r = json.load(open(f))
+    rows.setdefault((gait, name, float(value)), {})[engine] = r
+label = {"delay_ms": "delay {:g} ms", "gain_x": "board gain x {:g}", "backlash_deg": "backlash {:g} deg"}
+order = {"delay_ms": 0, "gain_x": 1, "backlash_deg": 2}
+lines = ["| gait | setting | Bullet survival | Bullet speed, m/s | Bullet drift / distance | MuJoCo survival | MuJoCo speed, m/s | MuJoCo drift / distance |",
+         "|---|---|---|---|---|---|---|---|"]
+for (gait, name, value) in sorted(rows, key=lambda k: (k[0] != "champion", order[k[1]], k[2])):
+    cells = []
+    for engine in ("bullet", "mujoco"):
+        r = rows[(gait, name, value)][engine]
+        cells += [f"{100 * r['survival_rate']:.0f} %", f"{r['speed_mps']['median']:.3f}",
+                  f"{100 * r['lateral_deviation_per_distance']['median']:.1f} %"]
+    lines.append(f"| `{gait}.json` | {label[name].format(value)} | " + " | ".join(cells) + " |")
+block = ("<!-- BEGIN bench:sensitivity -->\nMeasured on " + machine + " with `scripts/bench.sh --sensitivity` "
+         "(each cell: `evogait-sim validate --conditions 10 --seed 3000` on the nao-dc servo, the setting held, the rest drawn; "
+         "speed is the median with a fall counted as 0).\n\n" + "\n".join(lines) + "\n<!-- END bench:sensitivity -->")
+text = open(doc).read()
+if "<!-- BEGIN bench:sensitivity -->" in text:
+    text = re.sub(r"<!-- BEGIN bench:sensitivity -->.*?<!-- END bench:sensitivity -->", lambda m: block, text, flags=re.S)
+else:
+    text = text.rstrip() + "\n\n## Sensitivity to the actuator (nao-dc)\n\n" + block + "\n"
+open(doc, "w").write(text)
+PY
+  log_run --sensitivity
+  log "sensitivity table rewritten in docs/benchmarks.md (raw output in $out)"
   exit 0
 fi
 

@@ -195,6 +195,33 @@ TEST(LiveRobot, GaitWalksAsTheSameGenomeDoesInATrial) {
   EXPECT_GT(r.TorsoPose().translation().z(), 0.28);
 }
 
+// The committed feedback gait on the Nao's motors (config/physics/nao-dc.json): the live robot
+// runs its controller on its own noisy, delayed inertial unit and walks forwards, upright, as the
+// trial of the same gait does.
+TEST(LiveRobot, WalksTheFeedbackGaitOnTheNaosMotors) {
+  const gait::Genome g = GenomeFile("champion.json");
+  ASSERT_TRUE(gait::ClosedLoop(g));
+  LiveOptions o;
+  o.servo.model = sim::ServoModel::kNaoDc;
+  o.servo.transport_delay_s = 0.01;
+  sim::TrialOptions t;
+  t.servo = o.servo;
+  t.duration_s = 5.0;
+  static const auto legs = sim::SimModel::LoadFile(sim::SimModel::DefaultUrdfPath());
+  const sim::TrialResult trial = sim::EvaluateGait(*legs, g, t);
+  ASSERT_FALSE(trial.indicators.fell);
+
+  LiveRobot r(WholeNao(), o);
+  RunFor(r, t.settle_s);
+  const Eigen::Vector3d start = r.TorsoPose().translation();
+  r.StartGait(g);
+  RunFor(r, t.duration_s);
+  const double forward = r.TorsoPose().translation().x() - start.x();
+  EXPECT_GT(forward, 0.5 * trial.indicators.distance_m);
+  EXPECT_GT(r.TorsoPose().translation().z(), 0.25);
+  EXPECT_GT(std::fabs(r.Imu().angular_velocity_rad_per_s.norm()), 0.0);  // it reads a live gyrometer
+}
+
 // The same commands at the same ticks give bit-identical states; Reset stands the robot at the
 // origin again without rewinding time.
 TEST(LiveRobot, DeterministicAndResettable) {
