@@ -136,10 +136,11 @@ PY
 import glob, json, os, re, sys
 out, doc, machine = sys.argv[1:4]
 rows = {}
-for f in glob.glob(os.path.join(out, "sens-*.*.*.json")):
-    base = os.path.basename(f)[len("sens-"):-len(".json")]
-    setting, gait, engine = base.rsplit(".", 2)
-    name, value = setting.rsplit("-", 1)
+for f in glob.glob(os.path.join(out, "sens-*.json")):
+    m = re.match(r"^sens-(\w+)-([\d.]+)\.([\w-]+)\.(bullet|mujoco)\.json$", os.path.basename(f))
+    if not m:
+        continue  # the options and ranges files
+    name, value, gait, engine = m.groups()
     r = json.load(open(f))
     rows.setdefault((gait, name, float(value)), {})[engine] = r
 label = {"delay_ms": "delay {:g} ms", "gain_x": "board gain x {:g}", "backlash_deg": "backlash {:g} deg"}
