@@ -203,9 +203,18 @@ TEST_F(Distributed, TwoEvolutionServicesOnOneDatabaseRunEveryTrialOnce) {
     q.limit = 1000;
     for (const auto& r : evogait::store::Store::Open(db_)->Evaluations(id, q))
       if (r.worker != "cache") simulated.insert({r.generation, r.individual});
-    const auto runs = TrialsRun({Log("w1"), Log("w2")}, id);
+    // A worker logs a trial after it sends the result, so its last line may reach its log a
+    // moment after the experiment completes.
+    std::map<std::pair<int, int>, int> runs;
     std::set<std::pair<int, int>> ran;
-    for (const auto& [key, n] : runs) ran.insert(key);
+    WaitFor(
+        [&] {
+          runs = TrialsRun({Log("w1"), Log("w2")}, id);
+          ran.clear();
+          for (const auto& [key, n] : runs) ran.insert(key);
+          return ran == simulated;
+        },
+        10);
     EXPECT_EQ(ran, simulated) << "experiment " << id;
     EXPECT_GE(ran.size(), 12u);
     for (const auto& [key, n] : runs)
