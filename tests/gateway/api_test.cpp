@@ -1410,6 +1410,10 @@ TEST_F(GatewayTest, SeriesSubsamplesAndKeepsTheBest) {
   EXPECT_EQ(all["columns"]["fitness"].size(), 30u);
   EXPECT_EQ(all["columns"]["speed_mps"][17].get<double>(), 0.99);
   EXPECT_EQ(all["columns"]["frequency_hz"].size(), 30u);
+  // A feedback gain of open-loop genomes (left out of their JSON) is a gene like the others: 0.
+  const json gains = Get(base + "?fields=heading_gain_per_rad,ankle_pitch_gyro_gain_s").Json();
+  ASSERT_EQ(gains["columns"]["heading_gain_per_rad"].size(), 30u);
+  EXPECT_EQ(gains["columns"]["heading_gain_per_rad"][4].get<double>(), 0.0);
   const json some = Get(base + "?fields=fitness&max_points=10").Json();
   EXPECT_EQ(some["step"], 3);
   EXPECT_EQ(some["count"], 11);  // ids 0, 3, ..., 27 and the best (17)
