@@ -114,17 +114,26 @@ void SpeedSection(const std::vector<std::string>& gaits, int rounds) {
                "comparison, the servo as constraint rows without armature (the physics before "
                "it, config/physics/collisions.json).\n\n"
             << "| gait | Bullet: steps/s | MuJoCo: steps/s | **Bullet / MuJoCo** | Bullet outcome "
-               "| MuJoCo outcome | constraint servo: steps/s | constraint servo / MuJoCo |\n"
-            << "|---|---|---|---|---|---|---|---|\n";
-  std::vector<double> ratios, old_ratios;
+               "| MuJoCo outcome | constraint servo: steps/s | constraint servo / MuJoCo | nao-dc servo: Bullet "
+               "steps/s | nao-dc: MuJoCo steps/s | **nao-dc: Bullet / MuJoCo** |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<double> ratios, old_ratios, dc_ratios;
+  auto nao_dc = [](sim::EngineKind engine) {  // config/physics/nao-dc.json
+    sim::TrialOptions o = Options(0.002, 10, engine);
+    o.servo.model = sim::ServoModel::kNaoDc;
+    o.servo.transport_delay_s = 0.01;
+    return o;
+  };
   for (const auto& name : gaits) {
     const auto g = CommittedGenome(name);
-    std::vector<double> b, m, c;
+    std::vector<double> b, m, c, db, dm;
     sim::TrialResult rb, rm;
     for (int r = 0; r < rounds; ++r) {
       auto x = TimeTrial(g, Options(0.002, 10));
       auto y = TimeTrial(g, Options(0.002, 10, sim::EngineKind::kMujoco));
       auto z = TimeTrial(g, CommittedOptions("collisions"));
+      db.push_back(TimeTrial(g, nao_dc(sim::EngineKind::kBullet)).steps_per_s);
+      dm.push_back(TimeTrial(g, nao_dc(sim::EngineKind::kMujoco)).steps_per_s);
       b.push_back(x.steps_per_s);
       m.push_back(y.steps_per_s);
       c.push_back(z.steps_per_s);
@@ -136,11 +145,15 @@ void SpeedSection(const std::vector<std::string>& gaits, int rounds) {
     old_ratios.push_back(Median(c) / Median(m));
     std::cout << "| " << name << " | " << Kilo(Median(b)) << " | " << Kilo(Median(m)) << " | **"
               << Fixed(ratio, 2) << "** | " << Outcome(rb) << " | " << Outcome(rm) << " | "
-              << Kilo(Median(c)) << " | " << Fixed(old_ratios.back(), 2) << " |\n";
+              << Kilo(Median(c)) << " | " << Fixed(old_ratios.back(), 2) << " | " << Kilo(Median(db)) << " | "
+              << Kilo(Median(dm)) << " | **" << Fixed(Median(db) / Median(dm), 2) << "** |\n";
+    dc_ratios.push_back(Median(db) / Median(dm));
   }
   std::cout << "\nMedian over the gaits: Bullet steps " << Fixed(Median(ratios), 2)
             << "× as many physics steps per second as MuJoCo (" << Fixed(Median(old_ratios), 2)
-            << "× with the constraint servo).\n\n";
+            << "× with the constraint servo, " << Fixed(Median(dc_ratios), 2)
+            << "× with the nao-dc servo of config/physics/nao-dc.json, whose trials of open-loop gaits end at "
+               "their falls).\n\n";
 }
 
 struct Setting {
@@ -317,7 +330,7 @@ int main(int argc, char** argv) {
       "own cost"};
   int rounds = 5, seeds = 4, threads = 2;
   double noise_deg = 0.2;
-  std::string gaits = "walking,robust,transfer,transfer-fast";
+  std::string gaits = "walking,robust,transfer,transfer-fast,champion";
   std::string accuracy_gaits =
       "walking,robust,transfer,transfer-fast,transfer-explicit,transfer-response,cmaes-stepping,fast-shuffle,standing";
   std::string sections = "speed,accuracy,overhead";

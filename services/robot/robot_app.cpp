@@ -125,6 +125,7 @@ struct RobotApp::Dds {
   Writer<gm::PoseStamped_, gm::PoseStamped_PubSubType> pose;
   Writer<tf2_msgs::msg::dds_::TFMessage_, tf2_msgs::msg::dds_::TFMessage_PubSubType> tf;
   Writer<sn::Imu_, sn::Imu_PubSubType> imu;
+  Writer<em::FootPressure_, em::FootPressure_PubSubType> fsr;
   Writer<sm::String_, sm::String_PubSubType> status;
   Writer<sn::Image_, sn::Image_PubSubType> top_image, bottom_image;
   Writer<sn::CameraInfo_, sn::CameraInfo_PubSubType> top_info, bottom_info;
@@ -141,6 +142,7 @@ struct RobotApp::Dds {
         pose(participant, dds::Ros2Topic(topics::kPose), QosClass::kRos2),
         tf(participant, dds::Ros2Topic(topics::kTf), QosClass::kRos2),
         imu(participant, dds::Ros2Topic(topics::kImu), QosClass::kRos2),
+        fsr(participant, dds::Ros2Topic(topics::kFsr), QosClass::kRos2),
         status(participant, dds::Ros2Topic(topics::kStatus), QosClass::kRos2),
         top_image(participant, dds::Ros2Topic(topics::kTopImage), QosClass::kRos2),
         bottom_image(participant, dds::Ros2Topic(topics::kBottomImage), QosClass::kRos2),
@@ -390,6 +392,13 @@ void RobotApp::Publish(bool new_tick) {
   m.angular_velocity_covariance({gv, 0, 0, 0, gv, 0, 0, 0, gv});
   m.linear_acceleration_covariance({av, 0, 0, 0, av, 0, 0, 0, av});
   dds_->imu.Write(m);
+
+  const sim::FsrReading& feet = robot_.Fsr();
+  em::FootPressure_ fp;
+  fp.header(Header(t, "torso"));
+  fp.left_n(feet.left_n);
+  fp.right_n(feet.right_n);
+  dds_->fsr.Write(fp);
 
   // /tf: the torso in the world, then each body in its parent body (frames named after the
   // bodies' root URDF links), then the cameras' frames in the head.

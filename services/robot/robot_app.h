@@ -3,7 +3,7 @@
 //  - DDS listeners queue the commands; the stepping thread applies them at the start of the next
 //    control period and publishes a refusal on /nao/status for a bad one (the robot keeps its
 //    last valid command);
-//  - every control period it publishes /clock, /joint_states, /nao/pose, /imu and /tf;
+//  - every control period it publishes /clock, /joint_states, /nao/pose, /imu, /nao/fsr and /tf;
 //  - every camera period (10 Hz of simulated time) it hands the body poses to the camera thread,
 //    which renders both head cameras and publishes them. A frame still being rendered when the
 //    next is due is dropped: rendering never holds the physics back.
@@ -33,6 +33,7 @@ inline constexpr const char* kJointStates = "/joint_states";
 inline constexpr const char* kPose = "/nao/pose";
 inline constexpr const char* kTf = "/tf";
 inline constexpr const char* kImu = "/imu";
+inline constexpr const char* kFsr = "/nao/fsr";
 inline constexpr const char* kTopImage = "/nao/camera/top/image_raw";
 inline constexpr const char* kTopInfo = "/nao/camera/top/camera_info";
 inline constexpr const char* kBottomImage = "/nao/camera/bottom/image_raw";

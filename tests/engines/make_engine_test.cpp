@@ -165,31 +165,36 @@ TEST_P(EngineTest, ReportsTheRobotsMass) {
 // joints within 0.01 rad RMS of each other. MuJoCo's velocity actuator under the implicit
 // integrator, used before, left them 0.14 rad apart.
 // Standing still on both feet, the ground's normal forces on the soles carry the robot's
-// weight, shared between the feet, at points on their soles, and the centre of pressure lies
+// weight (the mean over 0.2 s: one step's impulses are the solver's and vary from step to
+// step), shared between the feet, at points on their soles, and the centre of pressure lies
 // between the feet.
 TEST_P(EngineTest, SoleContactsCarryTheWeight) {
   auto w = Make({});
   w->Place(gait::NeutralPosture());
   for (int k = 0; k < 500; ++k) w->Step();  // 1 s
-  const auto contacts = w->SoleContacts();
-  const auto soles = w->Soles();
-  double total = 0.0, cop_y = 0.0;
-  for (std::size_t f = 0; f < 2; ++f) {
-    double foot = 0.0;
-    ASSERT_FALSE(contacts[f].empty()) << f;
-    for (const auto& c : contacts[f]) {
-      foot += c.normal_force_n;
-      cop_y += c.normal_force_n * c.point_m.y();
-      EXPECT_NEAR(c.point_m.z(), 0.0, 0.002);
-      double lo = 1e9, hi = -1e9;
-      for (const auto& corner : soles[f].corners_m) lo = std::min(lo, corner.x()), hi = std::max(hi, corner.x());
-      EXPECT_GE(c.point_m.x(), lo - 0.002);
-      EXPECT_LE(c.point_m.x(), hi + 0.002);
+  const int steps = 100;
+  double total = 0.0, cop_y = 0.0, feet[2] = {0.0, 0.0};
+  for (int s = 0; s < steps; ++s) {
+    w->Step();
+    const auto contacts = w->SoleContacts();
+    const auto soles = w->Soles();
+    for (std::size_t f = 0; f < 2; ++f) {
+      for (const auto& c : contacts[f]) {
+        feet[f] += c.normal_force_n / steps;
+        total += c.normal_force_n / steps;
+        cop_y += c.normal_force_n * c.point_m.y() / steps;
+        EXPECT_NEAR(c.point_m.z(), 0.0, 0.002);
+        double lo = 1e9, hi = -1e9;
+        for (const auto& corner : soles[f].corners_m) lo = std::min(lo, corner.x()), hi = std::max(hi, corner.x());
+        EXPECT_GE(c.point_m.x(), lo - 0.002);
+        EXPECT_LE(c.point_m.x(), hi + 0.002);
+      }
     }
-    EXPECT_GT(foot, 0.3 * w->TotalMassKg() * 9.81) << f;
-    total += foot;
   }
-  EXPECT_NEAR(total, w->TotalMassKg() * 9.81, 0.05 * w->TotalMassKg() * 9.81);
+  const double weight = w->TotalMassKg() * 9.81;
+  EXPECT_GT(feet[0], 0.3 * weight);
+  EXPECT_GT(feet[1], 0.3 * weight);
+  EXPECT_NEAR(total, weight, 0.05 * weight);
   EXPECT_LT(std::fabs(cop_y / total), 0.02);
 }
 

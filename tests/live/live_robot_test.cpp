@@ -195,6 +195,35 @@ TEST(LiveRobot, GaitWalksAsTheSameGenomeDoesInATrial) {
   EXPECT_GT(r.TorsoPose().translation().z(), 0.28);
 }
 
+// Standing, the eight foot pressure sensors read the robot's weight, shared between the feet,
+// each within its 0-25 N.
+TEST(LiveRobot, FootPressureSensorsReadTheWeight) {
+  LiveOptions dc;
+  dc.servo.model = sim::ServoModel::kNaoDc;
+  dc.servo.transport_delay_s = 0.01;
+  for (const LiveOptions& options : {LiveOptions{}, dc}) {
+    LiveRobot r(WholeNao(), options);
+    RunFor(r, 1.0);
+    // The mean over half a second: the motor boards' loops through the gears' play keep the
+    // standing robot trembling, so one tick's contact forces are not its weight.
+    double left = 0.0, right = 0.0;
+    const int ticks = 50;
+    for (int t = 0; t < ticks; ++t) {
+      r.Tick();
+      const sim::FsrReading& f = r.Fsr();
+      for (std::size_t k = 0; k < 4; ++k) {
+        left += f.left_n[k] / ticks;
+        right += f.right_n[k] / ticks;
+        EXPECT_LE(f.left_n[k], sim::kFsrMaxN);
+        EXPECT_LE(f.right_n[k], sim::kFsrMaxN);
+      }
+    }
+    const double weight = WholeNao()->total_mass_kg() * 9.81;
+    EXPECT_NEAR(left + right, weight, 0.1 * weight) << left << " " << right;
+    EXPECT_NEAR(left / (left + right), 0.5, 0.15);
+  }
+}
+
 // The committed feedback gait on the Nao's motors (config/physics/nao-dc.json): the live robot
 // runs its controller on its own noisy, delayed inertial unit and walks forwards, upright, as the
 // trial of the same gait does.

@@ -90,7 +90,9 @@ class Client {
         image_reader_(p_, Ros2Topic("/nao/camera/top/image_raw"), QosClass::kRos2,
                       [this](const sn::Image_& m, const auto&) { images.Add(m); }),
         info_reader_(p_, Ros2Topic("/nao/camera/top/camera_info"), QosClass::kRos2,
-                     [this](const sn::CameraInfo_& m, const auto&) { infos.Add(m); }) {}
+                     [this](const sn::CameraInfo_& m, const auto&) { infos.Add(m); }),
+        fsr_reader_(p_, Ros2Topic("/nao/fsr"), QosClass::kRos2,
+                    [this](const em::FootPressure_& m, const auto&) { fsr.Add(m); }) {}
 
   bool Connected(double timeout_s = 15.0) {
     return WaitFor(
@@ -153,6 +155,7 @@ class Client {
   Latest<std::string> status;
   Latest<sn::Image_> images;
   Latest<sn::CameraInfo_> infos;
+  Latest<em::FootPressure_> fsr;
 
  private:
   evogait::dds::Participant p_;
@@ -171,6 +174,7 @@ class Client {
   evogait::dds::Reader<sm::String_, sm::String_PubSubType> status_reader_;
   evogait::dds::Reader<sn::Image_, sn::Image_PubSubType> image_reader_;
   evogait::dds::Reader<sn::CameraInfo_, sn::CameraInfo_PubSubType> info_reader_;
+  evogait::dds::Reader<em::FootPressure_, em::FootPressure_PubSubType> fsr_reader_;
 };
 
 class RobotTest : public ServiceTest {
@@ -363,6 +367,39 @@ TEST_F(RobotTest, GaitCommandWalksAsInATrial) {
   EXPECT_GT(p.z(), 0.28);
 }
 
+// On the Nao's motors (--options config/physics/nao-dc.json) the committed feedback gait, sent
+// with its gains on /nao/gait/command, walks the robot forwards (its pose on /nao/pose); standing,
+// the foot pressure sensors on /nao/fsr carry its weight, each within 0-25 N.
+TEST_F(RobotTest, FeedbackGaitWalksOnTheNaosMotorsAndTheFeetFeelTheWeight) {
+  const gait::Genome g = GenomeFile("champion.json");
+  ASSERT_TRUE(gait::ClosedLoop(g));
+  StartRobot({"--lockstep", "--no-cameras", "--options",
+              std::string(EVOGAIT_SOURCE_DIR_FOR_TESTS) + "/config/physics/nao-dc.json"});
+  Client c;
+  ASSERT_TRUE(WaitFor([&] { return c.joints.size() > 0; }, 15.0));
+  ASSERT_TRUE(c.Connected()) << ReadAll(Log("robot"));
+  ASSERT_TRUE(c.Step(100));
+  ASSERT_TRUE(WaitFor([&] { return c.fsr.size() > 0; }, 15.0));
+  const auto feet = c.fsr.last();
+  double total = 0.0, left = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    for (double f : {feet.left_n()[k], feet.right_n()[k]}) {
+      EXPECT_GE(f, 0.0);
+      EXPECT_LE(f, 25.0);
+      total += f;
+    }
+    left += feet.left_n()[k];
+  }
+  EXPECT_NEAR(total, 5.305 * 9.81, 0.1 * 5.305 * 9.81);
+  EXPECT_NEAR(left / total, 0.5, 0.15);
+  const double x0 = c.poses.last().pose().position().x();
+  c.Walk(g);
+  ASSERT_TRUE(c.Step(400));
+  const auto p = c.poses.last().pose().position();
+  EXPECT_GT(p.x() - x0, 0.3);  // the gait's trials walk about 0.17 m/s
+  EXPECT_GT(p.z(), 0.25);
+}
+
 // In lockstep the same command sequence gives bit-identical joint states, run after run.
 TEST_F(RobotTest, LockstepIsDeterministic) {
   auto session = [&](const std::string& log) {
@@ -500,6 +537,7 @@ TEST_F(RobotTest, TopicAndTypeNamesFollowRos2) {
       {"rt/nao/pose", "geometry_msgs::msg::dds_::PoseStamped_"},
       {"rt/tf", "tf2_msgs::msg::dds_::TFMessage_"},
       {"rt/imu", "sensor_msgs::msg::dds_::Imu_"},
+      {"rt/nao/fsr", "evogait_msgs::msg::dds_::FootPressure_"},
       {"rt/clock", "rosgraph_msgs::msg::dds_::Clock_"},
       {"rt/nao/camera/top/image_raw", "sensor_msgs::msg::dds_::Image_"},
       {"rt/nao/camera/bottom/image_raw", "sensor_msgs::msg::dds_::Image_"},

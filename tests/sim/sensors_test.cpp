@@ -96,4 +96,31 @@ TEST(Imu, NoiseIsSeeded) {
   EXPECT_NE(SensorSeed(7), 7u);
 }
 
+// A force at a sensor loads that sensor alone; one at the centre of the sensors' rectangle is
+// shared in four; the right foot's sensors are the left's mirrored; each reads at most 25 N;
+// the reading is in the foot's frame wherever the foot stands.
+TEST(Fsr, ForcesAreSharedByPositionAndSaturate) {
+  std::mt19937_64 rng(1);
+  Eigen::Isometry3d left = Eigen::Isometry3d::Identity(), right = Eigen::Isometry3d::Identity();
+  left.translation() = Eigen::Vector3d(1.0, 0.05, 0.045);
+  left.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  right.translation() = Eigen::Vector3d(1.0, -0.05, 0.045);
+  const auto at = [](const Eigen::Isometry3d& foot, double x, double y) { return foot * Eigen::Vector3d(x, y, -0.045); };
+  std::array<std::vector<Engine::ContactPoint>, 2> contacts;
+  contacts[0].push_back({at(left, 0.07025, 0.0299), 10.0});  // on FL
+  const double cx = 0.5 * (0.07025 - 0.02995), cy = 0.5 * (0.0299 - 0.0231);
+  contacts[1].push_back({at(right, cx, -cy), 8.0});           // the centre of the right foot's rectangle
+  FsrReading r = ReadFsr(contacts, {left, right}, 0.0, rng);
+  EXPECT_NEAR(r.left_n[0], 10.0, 1e-9);
+  for (int k = 1; k < 4; ++k) EXPECT_NEAR(r.left_n[static_cast<std::size_t>(k)], 0.0, 1e-9);
+  for (double f : r.right_n) EXPECT_NEAR(f, 2.0, 1e-9);
+  contacts[0] = {{at(left, 0.2, 0.0299), 40.0}};  // beyond the toes: the front edge, saturated
+  r = ReadFsr(contacts, {left, right}, 0.0, rng);
+  EXPECT_EQ(r.left_n[0], kFsrMaxN);
+  EXPECT_NEAR(r.left_n[2], 0.0, 1e-9);
+  // Noise never reads below 0.
+  r = ReadFsr({}, {left, right}, 1.0, rng);
+  for (double f : r.left_n) EXPECT_GE(f, 0.0);
+}
+
 }  // namespace evogait::sim

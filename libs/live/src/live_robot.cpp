@@ -68,7 +68,17 @@ void LiveRobot::Place() {
   const Eigen::Vector3d gravity(-options_.physics.gravity_mps2 * std::sin(slope), 0.0,
                                 -options_.physics.gravity_mps2 * std::cos(slope));
   imu_.emplace(options_.sensors, sim::SensorSeed(options_.seed), period_s_, gravity);
+  fsr_rng_.seed(sim::SensorSeed(options_.seed) ^ 0x465352ULL);  // a stream of its own
+  ReadSensors();
+}
+
+void LiveRobot::ReadSensors() {
   reading_ = imu_->Read(engine_->TorsoPose());
+  const auto poses = engine_->BodyPoses();
+  fsr_ = sim::ReadFsr(engine_->SoleContacts(),
+                      {poses[static_cast<std::size_t>(model_->left_sole().body)],
+                       poses[static_cast<std::size_t>(model_->right_sole().body)]},
+                      options_.sensors.fsr_noise_n, fsr_rng_);
 }
 
 int LiveRobot::Body(const std::string& joint) const {
@@ -204,7 +214,7 @@ void LiveRobot::Tick() {
   engine_->SetBodyTargets(target_);
   for (long long s = 0; s < steps_per_tick_; ++s) engine_->Step();
   ++ticks_;
-  reading_ = imu_->Read(engine_->TorsoPose());
+  ReadSensors();
 }
 
 JointStates LiveRobot::Joints() const {

@@ -1,5 +1,6 @@
 #include "evogait/sim/sensors.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace evogait::sim {
@@ -52,6 +53,30 @@ ImuSample Imu::Read(const Eigen::Isometry3d& torso) {
   pending_.push_back(s);
   while (pending_.size() > delay_ticks_ + 1) pending_.pop_front();
   return pending_.front();
+}
+
+FsrReading ReadFsr(const std::array<std::vector<Engine::ContactPoint>, 2>& contacts,
+                   const std::array<Eigen::Isometry3d, 2>& feet, double noise_n, std::mt19937_64& rng) {
+  FsrReading out;
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (std::size_t k = 0; k < 2; ++k) {
+    // The rectangle the sensors span (front x, rear x, left y, right y), in this foot's frame.
+    const double front = kLeftFsrXyM[0][0], rear = 0.5 * (kLeftFsrXyM[2][0] + kLeftFsrXyM[3][0]);
+    const double left = k == 0 ? kLeftFsrXyM[0][1] : -kLeftFsrXyM[1][1];
+    const double right = k == 0 ? kLeftFsrXyM[1][1] : -kLeftFsrXyM[0][1];
+    std::array<double, 4>& n = k == 0 ? out.left_n : out.right_n;
+    for (const auto& c : contacts[k]) {
+      const Eigen::Vector3d p = feet[k].inverse() * c.point_m;
+      const double u = std::clamp((p.x() - rear) / (front - rear), 0.0, 1.0);   // 1 at the front
+      const double v = std::clamp((p.y() - right) / (left - right), 0.0, 1.0);  // 1 on the left side
+      n[0] += c.normal_force_n * u * v;                  // FL
+      n[1] += c.normal_force_n * u * (1.0 - v);          // FR
+      n[2] += c.normal_force_n * (1.0 - u) * v;          // RL
+      n[3] += c.normal_force_n * (1.0 - u) * (1.0 - v);  // RR
+    }
+    for (double& f : n) f = std::clamp(f + noise_n * normal(rng), 0.0, kFsrMaxN);
+  }
+  return out;
 }
 
 }  // namespace evogait::sim

@@ -512,7 +512,7 @@ std::array<std::vector<sim::Engine::ContactPoint>, 2> BulletWorld::SoleContacts(
         if (link->m_link != feet[k]) continue;
         for (int c = 0; c < pm->getNumContacts(); ++c) {
           const btManifoldPoint& p = pm->getContactPoint(c);
-          if (p.getDistance() > 0.0f || p.getAppliedImpulse() <= 0.0f) continue;
+          if (p.getAppliedImpulse() <= 0.0f) continue;  // a point within the contact margin carries force too
           const btVector3 w = side == 0 ? p.getPositionWorldOnA() : p.getPositionWorldOnB();
           out[static_cast<std::size_t>(k)].push_back(
               {Eigen::Vector3d(w.x(), w.y(), w.z()), p.getAppliedImpulse() / im.physics.time_step_s});

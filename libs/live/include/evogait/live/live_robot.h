@@ -89,6 +89,8 @@ class LiveRobot {
   // World pose of each body of model().tree() (index = body).
   std::vector<Eigen::Isometry3d> BodyPoses() const { return engine_->BodyPoses(); }
   ImuReading Imu() const;
+  // The foot pressure sensors after the last tick (sim/sensors.h).
+  const sim::FsrReading& Fsr() const { return fsr_; }
   const sim::SimModel& model() const { return *model_; }
   // The servo target of each body's joint now (index = body), after the last tick.
   const std::vector<double>& targets_rad() const { return target_; }
@@ -113,6 +115,9 @@ class LiveRobot {
   std::optional<Gait> gait_;
   std::optional<sim::Imu> imu_;
   sim::ImuSample reading_;  // the inertial unit's reading after the last tick
+  std::mt19937_64 fsr_rng_;
+  sim::FsrReading fsr_;
+  void ReadSensors();
 };
 
 }  // namespace evogait::live

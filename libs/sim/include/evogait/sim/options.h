@@ -105,14 +105,16 @@ struct ServoOptions {
 
 // What the robot's sensors read (sensors.h; sources and ranges in docs/concepts/sensors.md): the
 // inertial unit in the torso, a gyrometer and an accelerometer at their frames, read at the
-// control rate with Gaussian noise, a constant bias and a delay. Only a feedback gait
-// (gait/controller.h) reads them, so they change no open-loop trial.
+// control rate with Gaussian noise, a constant bias and a delay; and the foot pressure
+// sensors. Only a feedback gait (gait/controller.h) reads the inertial unit, so they change no
+// open-loop trial.
 struct SensorOptions {
   double imu_delay_s = 0.01;             // from the motion to the reading the controller gets
   double gyro_noise_rad_per_s = 0.005;   // standard deviation per reading, each axis
   double accel_noise_mps2 = 0.05;        // standard deviation per reading, each axis
   std::vector<double> gyro_bias_rad_per_s;  // x, y, z; empty: none
   std::vector<double> accel_bias_mps2;      // x, y, z; empty: none
+  double fsr_noise_n = 0.2;                 // each foot pressure sensor, standard deviation per reading
 };
 
 enum class FitnessPreset {
@@ -263,6 +265,7 @@ void Fields(V& v, SensorOptions& o) {
                "The gyrometer's bias on x, y, z (three values); empty: none.");
   v.NumberList("accel_bias_mps2", o.accel_bias_mps2, fields::List{Between(-5, 5)},
                "The accelerometer's bias on x, y, z (three values); empty: none.");
+  v.Number("fsr_noise_n", o.fsr_noise_n, Between(0, 25), "Each foot pressure sensor's noise, standard deviation per reading.");
 }
 
 template <class V>

@@ -17,9 +17,11 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <array>
 #include <deque>
 #include <random>
 
+#include "evogait/sim/engine.h"
 #include "evogait/sim/options.h"
 
 namespace evogait::sim {
@@ -52,6 +54,24 @@ class Imu {
   Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();
   std::deque<ImuSample> pending_;
 };
+
+// The Nao's foot pressure sensors: four force-sensitive resistors under each sole, at their
+// positions in the foot's frame (nao-h25-facts §4a; left foot, x forward, y left):
+//   FL (0.07025, 0.0299), FR (0.07025, -0.0231), RL (-0.03025, 0.0299), RR (-0.02965, -0.0191),
+// the right foot's mirrored in y. Each contact's normal force is shared among a foot's four
+// sensors by bilinear weights over the rectangle they span (the point clamped into it; a force
+// outside the rectangle loads its nearest edge); each sensor then reads its share plus Gaussian
+// noise, clipped to its range of 0-25 N.
+inline constexpr double kFsrMaxN = 25.0;
+// Left foot, in the order FL, FR, RL, RR (m).
+inline constexpr std::array<std::array<double, 2>, 4> kLeftFsrXyM = {
+    {{0.07025, 0.0299}, {0.07025, -0.0231}, {-0.03025, 0.0299}, {-0.02965, -0.0191}}};
+struct FsrReading {
+  std::array<double, 4> left_n{}, right_n{};  // FL, FR, RL, RR
+};
+// contacts: each foot's (left, right) from Engine::SoleContacts; feet: each foot body's world pose.
+FsrReading ReadFsr(const std::array<std::vector<Engine::ContactPoint>, 2>& contacts,
+                   const std::array<Eigen::Isometry3d, 2>& feet, double noise_n, std::mt19937_64& rng);
 
 // The seed of a trial's sensor noise: its own stream of the trial seed, so the other draws of
 // the trial are the same with and without sensors.

@@ -28,6 +28,10 @@ void GenesToFields(const gait::Genome& g, M& m) {
   m.ankle_pitch_phase_rad(g.ankle_pitch_phase_rad);
   m.ankle_pitch_offset_deg(g.ankle_pitch_offset_deg);
   m.swing_amplitude(g.swing_amplitude);
+  m.ankle_pitch_gyro_gain_s(g.ankle_pitch_gyro_gain_s);
+  m.ankle_roll_gyro_gain_s(g.ankle_roll_gyro_gain_s);
+  m.hip_roll_gyro_gain_s(g.hip_roll_gyro_gain_s);
+  m.heading_gain_per_rad(g.heading_gain_per_rad);
 }
 template <class M>
 gait::Genome GenesFromFields(const M& m) {
@@ -42,6 +46,10 @@ gait::Genome GenesFromFields(const M& m) {
   g.ankle_pitch_phase_rad = m.ankle_pitch_phase_rad();
   g.ankle_pitch_offset_deg = m.ankle_pitch_offset_deg();
   g.swing_amplitude = m.swing_amplitude();
+  g.ankle_pitch_gyro_gain_s = m.ankle_pitch_gyro_gain_s();
+  g.ankle_roll_gyro_gain_s = m.ankle_roll_gyro_gain_s();
+  g.hip_roll_gyro_gain_s = m.hip_roll_gyro_gain_s();
+  g.heading_gain_per_rad = m.heading_gain_per_rad();
   return g;
 }
 
