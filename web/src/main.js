@@ -43,7 +43,7 @@ function showError(where, err) {
 }
 
 // An indicator's name as a label with its unit: "speed_mps" -> "speed (m/s)".
-const SUFFIXES = [['_mps', 'm/s'], ['_hz', 'Hz'], ['_deg', 'deg'], ['_rad', 'rad'], ['_j', 'J'], ['_m', 'm'], ['_s', 's']];
+const SUFFIXES = [['_mps', 'm/s'], ['_hz', 'Hz'], ['_deg', 'deg'], ['_per_rad', '1/rad'], ['_rad', 'rad'], ['_j', 'J'], ['_m', 'm'], ['_s', 's']];
 const label = (name) => {
   for (const [suffix, unit] of SUFFIXES) {
     if (name.endsWith(suffix)) return `${name.slice(0, -suffix.length).replace(/_/g, ' ')} (${unit})`;
@@ -255,6 +255,9 @@ async function experimentPage(id) {
   const parallel = h('div', { id: 'parallel' });
   const declared = await schema();
   const GENES = genesOf(declared);
+  // The feedback model's gains are shown for experiments that search them only.
+  const FEEDBACK = new Set(declared.genes.filter((g) => g.model === 'cpg-feedback').map((g) => g.name));
+  const searched = () => GENES.filter(([g]) => !FEEDBACK.has(g) || (experiment && experiment.config && experiment.config.gait_model === 'cpg-feedback'));
   // Every real-valued indicator can be plotted (the flags and counts cannot).
   const choices = declared.indicators.filter((i) => i.kind === 'real').map((i) => i.name);
   const xSel = h('select', { id: 'scatter-x' }, ...choices.map((c) => h('option', { value: c }, c)));
@@ -272,7 +275,8 @@ async function experimentPage(id) {
   let experiment = null;
   let lastDone = null;
   async function drawScatter() {
-    const fields = [...new Set([xSel.value, ySel.value, 'fitness', ...GENES.map((g) => g[0])])];
+    const genes = searched();
+    const fields = [...new Set([xSel.value, ySel.value, 'fitness', ...genes.map((g) => g[0])])];
     const s = await api.get(`/experiments/${id}/series?fields=${fields.join(',')}&max_points=2000`);
     const c = s.columns;
     let front = null;
@@ -292,8 +296,8 @@ async function experimentPage(id) {
       onClick: (eid) => { location.hash = `#/evaluations/${eid}`; },
     });
     parallelPlot(parallel, {
-      rows: s.ids.map((_, i) => ({ values: GENES.map(([g]) => c[g][i]), c: c.fitness[i] })),
-      dims: GENES.map(([g, u]) => ({ name: g.replace(/_(deg|rad|hz)$/, ''), unit: u })),
+      rows: s.ids.map((_, i) => ({ values: genes.map(([g]) => c[g][i]), c: c.fitness[i] })),
+      dims: genes.map(([g, u]) => ({ name: g.replace(/_(deg|rad|hz)$/, ''), unit: u })),
       clabel: 'fitness',
     });
     if (s.total > s.count) scatter.append(h('p', { class: 'muted' }, `${s.count} of ${s.total} evaluations shown (every ${s.step}th, and the best)`));
@@ -375,7 +379,8 @@ async function evaluationPage(id, vs) {
     title.prepend(h('a', { href: `#/experiments/${e.experiment_id}` }, '‹ '), '');
     indicators.replaceChildren(
       ...Object.entries({ fitness: e.fitness, ...e.indicators }).flatMap(([k, v]) => [h('div', {}, label(k)), h('div', {}, typeof v === 'boolean' ? (v ? 'yes' : 'no') : Number.isInteger(v) ? String(v) : num(v, 4))]));
-    genome.replaceChildren(...GENES.flatMap(([g, u]) => [h('div', {}, g), h('div', {}, `${num(e.genome[g], 3)} ${u}`)]));
+    // An open-loop genome's JSON has Table I's genes only; a feedback genome's has its gains too.
+    genome.replaceChildren(...GENES.filter(([g]) => g in e.genome).flatMap(([g, u]) => [h('div', {}, g), h('div', {}, `${num(e.genome[g], 3)} ${u}`)]));
     if (e.crosschecks && e.crosschecks.length) {
       const c = e.crosschecks[e.crosschecks.length - 1];
       compare.append(h('div', { class: 'panel' }, h('h2', {}, 'Bullet against MuJoCo'),
