@@ -53,6 +53,27 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
+// A stand-in for the NAOqi SDK in `dir`: every proxy call is recorded in calls.json, and an
+// ALMemory.getListData reads 0.01 for every key.
+void WriteStandInNaoqi(const fs::path& dir) {
+  std::ofstream((dir / "naoqi.py").string()) << R"(import json, os
+CALLS = []
+class _Proxy(object):
+    def __init__(self, name, ip, port):
+        self.name = name
+    def __getattr__(self, method):
+        def call(*args):
+            CALLS.append([self.name, method, list(args)])
+            with open(os.path.join(os.path.dirname(__file__), "calls.json"), "w") as f:
+                json.dump(CALLS, f)
+            if method == "getListData":
+                return [0.01] * len(args[0])
+        return call
+def ALProxy(name, ip, port):
+    return _Proxy(name, ip, port)
+)";
+}
+
 }  // namespace
 
 // During the gait every exported angle is the CPG's blended target at the sample time; after
@@ -155,20 +176,7 @@ TEST(NaoqiExport, ScriptCompilesAndPlaysTheTimeline) {
   std::ofstream((dir.path / "gait.py").string()) << script;
   ASSERT_EQ(Shell("python3 -m py_compile " + (dir.path / "gait.py").string()), 0);
 
-  std::ofstream((dir.path / "naoqi.py").string()) << R"(import json, os
-CALLS = []
-class _Proxy(object):
-    def __init__(self, name, ip, port):
-        self.name = name
-    def __getattr__(self, method):
-        def call(*args):
-            CALLS.append([self.name, method, list(args)])
-            with open(os.path.join(os.path.dirname(__file__), "calls.json"), "w") as f:
-                json.dump(CALLS, f)
-        return call
-def ALProxy(name, ip, port):
-    return _Proxy(name, ip, port)
-)";
+  WriteStandInNaoqi(dir.path);
   ASSERT_EQ(Shell("cd " + dir.path.string() + " && python3 gait.py --ip 10.0.0.2 > out.txt"), 0);
   const auto calls = nlohmann::json::parse(ReadText((dir.path / "calls.json").string()));
   std::vector<std::string> methods;
@@ -256,22 +264,7 @@ json.dump(out, open("same.json", "w"))
   }
   EXPECT_NE(c.heading_rad(), 0.0);
 
-  std::ofstream((dir.path / "naoqi.py").string()) << R"(import json, os
-CALLS = []
-class _Proxy(object):
-    def __init__(self, name, ip, port):
-        self.name = name
-    def __getattr__(self, method):
-        def call(*args):
-            CALLS.append([self.name, method, list(args)])
-            with open(os.path.join(os.path.dirname(__file__), "calls.json"), "w") as f:
-                json.dump(CALLS, f)
-            if method == "getListData":
-                return [0.01] * len(args[0])
-        return call
-def ALProxy(name, ip, port):
-    return _Proxy(name, ip, port)
-)";
+  WriteStandInNaoqi(dir.path);
   ASSERT_EQ(Shell("cd " + dir.path.string() + " && python3 gait.py --ip 10.0.0.2 > out.txt"), 0);
   const auto calls = nlohmann::json::parse(ReadText((dir.path / "calls.json").string()));
   int set_angles = 0, gyro_reads = 0;

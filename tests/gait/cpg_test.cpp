@@ -5,25 +5,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "walker.h"
+
 namespace evogait::gait {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-Genome Walker() {
-  Genome g;
-  g.frequency_hz = 1.25;
-  g.hip_pitch_amplitude_deg = 20;
-  g.hip_pitch_offset_deg = -25;
-  g.knee_pitch_amplitude_deg = 15;
-  g.knee_pitch_phase_rad = -1.2;
-  g.knee_pitch_offset_deg = 40;
-  g.ankle_pitch_amplitude_deg = 10;
-  g.ankle_pitch_phase_rad = 0.7;
-  g.ankle_pitch_offset_deg = -20;
-  g.swing_amplitude = 50;
-  return g;
-}
+using test_genomes::Walker;
 
 }  // namespace
 

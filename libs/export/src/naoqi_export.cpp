@@ -28,6 +28,28 @@ std::string Short(double v) {
   return buf;
 }
 
+// The start of every script's main(): its arguments, the NAOqi proxies (ALMemory too when
+// `memory`), and the robot woken, stiff and in its start posture.
+std::string MainPreamble(bool memory) {
+  std::string s =
+      "def main():\n"
+      "    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])\n"
+      "    parser.add_argument(\"--ip\", required=True, help=\"the robot's address\")\n"
+      "    parser.add_argument(\"--port\", type=int, default=9559)\n"
+      "    args = parser.parse_args()\n"
+      "    from naoqi import ALProxy\n"
+      "    motion = ALProxy(\"ALMotion\", args.ip, args.port)\n"
+      "    posture = ALProxy(\"ALRobotPosture\", args.ip, args.port)\n";
+  if (memory) s.append("    memory = ALProxy(\"ALMemory\", args.ip, args.port)\n");
+  s.append(
+      "    motion.wakeUp()\n"
+      "    motion.setStiffnesses(\"Body\", 1.0)\n"
+      "    posture.goToPosture(\"StandInit\", 0.5)\n"
+      "    print(\"going to the start posture\")\n"
+      "    motion.angleInterpolation(NAMES, [[a] for a in STANDING], [[2.0]] * len(NAMES), True)\n");
+  return s;
+}
+
 std::string Time(double t) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f s", t);
@@ -166,19 +188,7 @@ std::string ToNaoqiPython(const JointTimeline& t, const Provenance& p) {
     << "ANGLES = [\n    " << angles.str() << "]\n"
     << "TIMES = [\n    " << times.str() << "]\n"
     << "GAIT_END_S = " << Number(t.gait_end_s) << "\n\n\n"
-    << "def main():\n"
-    << "    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])\n"
-    << "    parser.add_argument(\"--ip\", required=True, help=\"the robot's address\")\n"
-    << "    parser.add_argument(\"--port\", type=int, default=9559)\n"
-    << "    args = parser.parse_args()\n"
-    << "    from naoqi import ALProxy\n"
-    << "    motion = ALProxy(\"ALMotion\", args.ip, args.port)\n"
-    << "    posture = ALProxy(\"ALRobotPosture\", args.ip, args.port)\n"
-    << "    motion.wakeUp()\n"
-    << "    motion.setStiffnesses(\"Body\", 1.0)\n"
-    << "    posture.goToPosture(\"StandInit\", 0.5)\n"
-    << "    print(\"going to the start posture\")\n"
-    << "    motion.angleInterpolation(NAMES, [[a] for a in STANDING], [[2.0]] * len(NAMES), True)\n"
+    << MainPreamble(false)
     << "    print(\"playing the gait (%.1f s)\" % TIMES[0][-1])\n"
     << "    motion.angleInterpolation(NAMES, ANGLES, TIMES, True)\n"
     << "    print(\"back to standing\")\n"
@@ -292,20 +302,7 @@ std::string ToNaoqiFeedbackPython(const gait::Genome& genome, const JointTimelin
     << "        for j in (L_HIP_ROLL, R_HIP_ROLL):\n"
     << "            q[j] += s * HIP_ROLL_GYRO_GAIN_S * gyro[0]\n"
     << "        return q\n\n\n"
-    << "def main():\n"
-    << "    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])\n"
-    << "    parser.add_argument(\"--ip\", required=True, help=\"the robot's address\")\n"
-    << "    parser.add_argument(\"--port\", type=int, default=9559)\n"
-    << "    args = parser.parse_args()\n"
-    << "    from naoqi import ALProxy\n"
-    << "    motion = ALProxy(\"ALMotion\", args.ip, args.port)\n"
-    << "    posture = ALProxy(\"ALRobotPosture\", args.ip, args.port)\n"
-    << "    memory = ALProxy(\"ALMemory\", args.ip, args.port)\n"
-    << "    motion.wakeUp()\n"
-    << "    motion.setStiffnesses(\"Body\", 1.0)\n"
-    << "    posture.goToPosture(\"StandInit\", 0.5)\n"
-    << "    print(\"going to the start posture\")\n"
-    << "    motion.angleInterpolation(NAMES, [[a] for a in STANDING], [[2.0]] * len(NAMES), True)\n"
+    << MainPreamble(true)
     << "    controller = Controller()\n"
     << "    period = 1.0 / LOOP_RATE_HZ\n"
     << "    start = time.time()\n"
