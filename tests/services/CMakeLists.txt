@@ -34,3 +34,7 @@ target_compile_definitions(install_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="$
                                                  EVOGAIT_BUILD_DIR_FOR_TESTS="${CMAKE_BINARY_DIR}")
 add_dependencies(install_tests evogait-sim evogait-evolve evogait-db evogait-gateway evogait-evolution
                  evogait-simulator evogait-robot evogait-nao-client)
+
+evogait_add_test(python_client_tests SOURCES python_client_test.cpp LIBS evogait_store)
+target_compile_definitions(python_client_tests PRIVATE EVOGAIT_SOURCE_DIR_FOR_TESTS="${EVOGAIT_SOURCE_DIR}")
+add_dependencies(python_client_tests evogait-evolution evogait-simulator evogait-gateway)
