@@ -142,6 +142,7 @@ struct ValidateArgs {
   int conditions = 50;
   long long seed = 1;
   bool per_condition = false;
+  double fall_tilt_deg = 0.0;  // 0: the options' (trial.fall_tilt_deg, 50 by default)
 };
 
 void AddValidate(CLI::App& app, ValidateArgs& a, const CLI::Validator& engines) {
@@ -157,6 +158,10 @@ void AddValidate(CLI::App& app, ValidateArgs& a, const CLI::Validator& engines) 
                     "(default: its defaults)");
   a.cmd->add_option("--engine", a.engine, "physics engine: bullet or mujoco")->check(engines)->capture_default_str();
   a.cmd->add_flag("--per-condition", a.per_condition, "include every condition's indicators");
+  a.cmd->add_option("--fall-tilt-deg", a.fall_tilt_deg,
+                    "a stricter tilt limit: a trial whose torso tilts further counts as fallen (default: the "
+                    "options' trial.fall_tilt_deg, 50)")
+      ->check(CLI::Range(1.0, 180.0));
 }
 
 int RunValidate(const sim::SimModel& model, const ValidateArgs& a) {
@@ -165,6 +170,7 @@ int RunValidate(const sim::SimModel& model, const ValidateArgs& a) {
   sim::TrialOptions options = sim::TrialOptionsFromJson(options_json, "trial");
   if (a.seed < 0) throw Error(ErrorCode::kInvalidArgument, "--seed: must be >= 0");
   options.engine = sim::EngineKindFromString(a.engine, "--engine");
+  if (a.fall_tilt_deg > 0.0) options.fall_tilt_deg = a.fall_tilt_deg;
   sim::ConditionRanges ranges;
   if (!a.ranges.empty()) {
     const auto j = evogait::ParseJson(ReadFile(a.ranges, "ranges"), "ranges " + a.ranges);

@@ -1,6 +1,8 @@
 // evogait-sim as a user runs it: a real process, its stdout JSON, its errors and exit codes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <set>
 #include <nlohmann/json.hpp>
@@ -97,6 +99,29 @@ TEST(SimCli, BadInputGivesOneLineErrors) {
 // validate --ranges sets the physics every condition runs at. An --options setting that the
 // conditions replace decides the nominal trial only, and a note on stderr says so; a bad ranges
 // file is a one-line error that names the file and the field.
+// --fall-tilt-deg, a stricter tilt limit: below the largest tilt the gait reaches every
+// condition counts as a fall; above it the same trials survive, their tilt margins measured
+// from the new limit.
+TEST(SimCli, ValidateTakesAStricterTiltLimit) {
+  const std::string base = Sim() + " validate --genome " + kGenomes + "walking.json --conditions 2 --seed 3";
+  const RunResult plain = RunCommand(base);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const auto p = nlohmann::json::parse(plain.out);
+  ASSERT_EQ(p["survival_rate"].get<double>(), 1.0);
+  const double max_tilt = 50.0 - p["tilt_margin_deg"]["p90"].get<double>();  // the larger of the two
+  ASSERT_GT(max_tilt, 1.0);
+  const auto below = nlohmann::json::parse(RunCommand(base + " --fall-tilt-deg 1").out);
+  EXPECT_EQ(below["survival_rate"].get<double>(), 0.0);
+  const double above_deg = std::ceil(max_tilt) + 1.0;
+  const auto above = nlohmann::json::parse(RunCommand(base + " --fall-tilt-deg " + std::to_string(above_deg)).out);
+  EXPECT_EQ(above["survival_rate"].get<double>(), 1.0);
+  EXPECT_NEAR(above["tilt_margin_deg"]["median"].get<double>(),
+              p["tilt_margin_deg"]["median"].get<double>() - (50.0 - above_deg), 1e-9);
+  const RunResult refused = RunCommand(base + " --fall-tilt-deg 0.5");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--fall-tilt-deg"), std::string::npos) << refused.err;
+}
+
 TEST(SimCli, ValidateTakesRangesAndNotesReplacedOptions) {
   const std::string ranges =
       WriteTemp("evogait-ranges.json", R"({"time_steps_s": [0.001], "solver_iterations": [20]})");
