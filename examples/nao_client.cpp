@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   std::string genome_path, png_path = "top.png";
   double seconds = 5.0, head_yaw = 0.4;
   int domain = std::getenv("ROS_DOMAIN_ID") ? std::atoi(std::getenv("ROS_DOMAIN_ID")) : 0;
-  cli.add_option("--genome", genome_path, "genome JSON file (the ten genes)")
+  cli.add_option("--genome", genome_path, "genome JSON file (Table I's ten genes, and the feedback gains of a feedback gait)")
       ->required()
       ->check(CLI::ExistingFile);
   cli.add_option("--seconds", seconds, "simulated seconds to walk")
