@@ -297,7 +297,7 @@ async function experimentPage(id) {
     });
     parallelPlot(parallel, {
       rows: s.ids.map((_, i) => ({ values: genes.map(([g]) => c[g][i]), c: c.fitness[i] })),
-      dims: genes.map(([g, u]) => ({ name: g.replace(/_(deg|rad|hz)$/, ''), unit: u })),
+      dims: genes.map(([g, u]) => ({ name: g.replace(/_(per_rad|deg|rad|hz|s)$/, ''), unit: u })),
       clabel: 'fitness',
     });
     if (s.total > s.count) scatter.append(h('p', { class: 'muted' }, `${s.count} of ${s.total} evaluations shown (every ${s.step}th, and the best)`));

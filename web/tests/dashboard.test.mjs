@@ -331,6 +331,22 @@ await check('an experiment named like HTML shows the name as text', async () => 
   }
 });
 
+await check('the gene plot shows the feedback gains for an experiment of the feedback model only', async () => {
+  const open = await submit({ name: 'open-loop-genes' });
+  const closed = await submit({ name: 'feedback-genes', gait_model: 'cpg-feedback' });
+  const axes = async (id) => {
+    await page.goto(`${base}/#/experiments/${id}`);
+    await page.waitForSelector('.kv .badge.completed', { timeout: 120000 });
+    await page.waitForFunction(() => document.querySelectorAll('#parallel text').length > 0, null, { timeout: 10000 });
+    return page.evaluate(() => [...document.querySelectorAll('#parallel text')].map((t) => t.textContent));
+  };
+  const withGains = await axes(closed.id);
+  assert(withGains.includes('heading_gain') && withGains.includes('ankle_pitch_gyro_gain'), `the feedback experiment's axes: ${withGains.join(', ')}`);
+  assert(withGains.includes('1/rad'), 'the heading gain is not per radian');
+  const without = await axes(open.id);
+  assert(without.includes('swing_amplitude') && !without.includes('heading_gain'), `the open-loop experiment's axes: ${without.join(', ')}`);
+});
+
 await check('no console errors', async () => {
   assert(consoleErrors.length === 0, consoleErrors.join(' | '));
   assert(dialogs.length === 0, `dialogs: ${dialogs.join(' | ')}`);
