@@ -41,18 +41,9 @@
 namespace evogait::gateway {
 namespace {
 
-const nlohmann::json kZero = 0.0;
-bool IsGene(const std::string& name) {
-  for (const auto& g : gait::GeneSpecs())
-    if (g.key == name) return true;
-  return false;
-}
-
-}  // namespace
-
-namespace {
-
 using nlohmann::json;
+
+const json kZero = 0.0;  // a feedback gain an open-loop genome's JSON leaves out
 
 constexpr int kMaxListLimit = 500;
 constexpr int kMaxEvaluationLimit = 10000;
@@ -387,7 +378,7 @@ struct Gateway::Impl {
         if (e.contains(f)) v = &e[f];
         else if (e.contains("indicators") && e["indicators"].contains(f)) v = &e["indicators"][f];
         else if (e.contains("genome") && e["genome"].contains(f)) v = &e["genome"][f];
-        else if (IsGene(f)) v = &kZero;  // a feedback gain of an open-loop genome, left out of its JSON
+        else if (gait::FindGene(f)) v = &kZero;  // a feedback gain of an open-loop genome, left out of its JSON
         if (!v) throw Error(ErrorCode::kInvalidArgument, "fields: \"" + f + "\" is not an evaluation field, indicator or gene");
         columns[f].push_back(*v);
       }

@@ -37,6 +37,16 @@ TEST(Genome, GridSizeIsAboutTwoToThe51) {
 }
 
 // Table I ranges and level counts, gene by gene.
+// FindGene finds every declared gene by its key, Table I's and the feedback model's, and
+// nothing else.
+TEST(Genome, FindGeneByKey) {
+  for (const auto& s : GeneSpecs()) EXPECT_EQ(FindGene(s.key), &s) << s.key;
+  ASSERT_NE(FindGene("heading_gain_per_rad"), nullptr);
+  EXPECT_TRUE(FindGene("heading_gain_per_rad")->feedback);
+  EXPECT_FALSE(FindGene("swing_amplitude")->feedback);
+  EXPECT_EQ(FindGene("speed_mps"), nullptr);
+}
+
 TEST(Genome, TableOneRanges) {
   const auto& s = GeneSpecs();
   EXPECT_EQ(s[1].key, "hip_pitch_amplitude_deg");

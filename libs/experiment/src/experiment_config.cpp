@@ -75,18 +75,14 @@ void Validate(const ExperimentConfig& c) {
     }
   }
   for (const auto& [key, value] : c.fixed_genes) {
-    const auto& specs = gait::GeneSpecs();
-    const std::string& name = key;  // Clang 14 cannot capture a structured binding
-    auto it = std::find_if(specs.begin(), specs.end(), [&](const gait::GeneSpec& s) { return s.key == name; });
-    if (it == specs.end()) ThrowInvalid("fixed_genes." + key + ": unknown gene");
+    const gait::GeneSpec* it = gait::FindGene(key);
+    if (!it) ThrowInvalid("fixed_genes." + key + ": unknown gene");
     if (!std::isfinite(value) || value < it->min || value > it->max)
       ThrowInvalid("fixed_genes." + key + ": outside [" + FormatNumber(it->min) + ", " + FormatNumber(it->max) + "]");
+    if (it->feedback && c.gait_model == gait::GaitModel::kCpg)
+      ThrowInvalid("fixed_genes." + key + ": a gain of the feedback model; give \"gait_model\": \"cpg-feedback\"");
   }
   if (c.gait_model == gait::GaitModel::kCpg) {
-    for (const auto& [key, value] : c.fixed_genes)
-      for (const auto& s : gait::GeneSpecs())
-        if (s.feedback && s.key == key)
-          ThrowInvalid("fixed_genes." + key + ": a gain of the feedback model; give \"gait_model\": \"cpg-feedback\"");
     for (std::size_t i = 0; i < c.initial_genomes.size(); ++i)
       if (gait::ClosedLoop(c.initial_genomes[i]))
         ThrowInvalid("initial_genomes[" + std::to_string(i) +

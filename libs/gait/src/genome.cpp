@@ -63,6 +63,12 @@ const std::array<GeneSpec, kGeneCount>& GeneSpecs() {
   return specs;
 }
 
+const GeneSpec* FindGene(std::string_view key) {
+  for (const auto& s : GeneSpecs())
+    if (s.key == key) return &s;
+  return nullptr;
+}
+
 std::array<double, kGeneCount> ToVector(const Genome& g) {
   std::array<double, kGeneCount> v{};
   for (std::size_t i = 0; i < kGeneCount; ++i) v[i] = g.*GeneSpecs()[i].field;

@@ -91,8 +91,7 @@ TrialResult RunTrial(Engine& world, const gait::Genome& genome, const TrialOptio
   IndicatorAccumulator acc(limits);
   acc.Add(after_settle);
   ArtefactAccumulator artefacts;
-  auto sample_soles = [&](double t) {
-    const auto soles = world.Soles();
+  auto sample_soles = [&](double t, const std::array<Engine::SoleState, 2>& soles) {
     SoleSample s[2];
     for (int k = 0; k < 2; ++k) {
       for (std::size_t c = 0; c < 4; ++c) {
@@ -103,11 +102,10 @@ TrialResult RunTrial(Engine& world, const gait::Genome& genome, const TrialOptio
     }
     artefacts.Add(t, s[0], s[1]);
   };
-  sample_soles(0.0);
+  sample_soles(0.0, world.Soles());
   CopAccumulator cop(world.TotalMassKg() * options.physics.gravity_mps2);
-  auto sample_cop = [&] {
+  auto sample_cop = [&](const std::array<Engine::SoleState, 2>& soles) {
     const auto contacts = world.SoleContacts();
-    const auto soles = world.Soles();
     CopSample c;
     for (std::size_t k = 0; k < 2; ++k) {
       if (contacts[k].empty()) continue;
@@ -137,8 +135,9 @@ TrialResult RunTrial(Engine& world, const gait::Genome& genome, const TrialOptio
     world.SetTorsoForce(f * std::cos(push.push_direction_rad), f * std::sin(push.push_direction_rad));
     for (long long s = 0; s < steps_per_tick; ++s) advance();
     acc.Add(world.Torso(static_cast<double>(k + 1) * tick_s));
-    sample_soles(static_cast<double>(k + 1) * tick_s);
-    sample_cop();
+    const auto soles = world.Soles();  // once per tick, for the artefacts and the centre of pressure
+    sample_soles(static_cast<double>(k + 1) * tick_s, soles);
+    sample_cop(soles);
   }
 
   result.indicators = acc.Finish();

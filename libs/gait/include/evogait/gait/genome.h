@@ -82,6 +82,9 @@ struct GeneSpec {
 // our range is 0.1-2.5 Hz in 0.1 Hz steps (their grid used steps of 0.1 Hz).
 const std::array<GeneSpec, kGeneCount>& GeneSpecs();
 
+// The gene named `key`, or nullptr.
+const GeneSpec* FindGene(std::string_view key);
+
 std::array<double, kGeneCount> ToVector(const Genome& g);
 Genome FromVector(const std::array<double, kGeneCount>& v);
 
