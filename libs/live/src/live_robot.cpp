@@ -64,10 +64,7 @@ void LiveRobot::Place() {
     rate_rad_per_s_[b] = model_->limits()[b].velocity_rad_per_s;
   head_velocity_.reset();
   gait_.reset();
-  const double slope = options_.physics.slope_deg * std::numbers::pi / 180.0;
-  const Eigen::Vector3d gravity(-options_.physics.gravity_mps2 * std::sin(slope), 0.0,
-                                -options_.physics.gravity_mps2 * std::cos(slope));
-  imu_.emplace(options_.sensors, sim::SensorSeed(options_.seed), period_s_, gravity);
+  imu_.emplace(options_.sensors, sim::SensorSeed(options_.seed), period_s_, sim::GravityVector(options_.physics));
   fsr_rng_.seed(sim::SensorSeed(options_.seed) ^ 0x465352ULL);  // a stream of its own
   ReadSensors();
 }

@@ -2,10 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "evogait/sim/sim_model.h"
 
 namespace evogait::sim {
+
+Eigen::Vector3d GravityVector(const PhysicsOptions& physics) {
+  const double slope = physics.slope_deg * std::numbers::pi / 180.0;
+  return {-physics.gravity_mps2 * std::sin(slope), 0.0, -physics.gravity_mps2 * std::cos(slope)};
+}
 
 TorsoSample Engine::Torso(double gait_time_s) const {
   const Eigen::Isometry3d t = TorsoPose();

@@ -84,10 +84,7 @@ TrialResult RunTrial(Engine& world, const gait::Genome& genome, const TrialOptio
 
   // 2. Gait.
   gait::GaitController controller(genome, options.blend_s);
-  const double slope = options.physics.slope_deg * std::numbers::pi / 180.0;
-  const Eigen::Vector3d gravity(-options.physics.gravity_mps2 * std::sin(slope), 0.0,
-                                -options.physics.gravity_mps2 * std::cos(slope));
-  Imu imu(options.sensors, SensorSeed(options.seed), tick_s, gravity);
+  Imu imu(options.sensors, SensorSeed(options.seed), tick_s, GravityVector(options.physics));
   IndicatorAccumulator acc(limits);
   acc.Add(after_settle);
   ArtefactAccumulator artefacts;

@@ -157,10 +157,8 @@ btCompoundShape* BulletWorld::Impl::MakeShape(const robot::Body& b, const Eigen:
 }
 
 void BulletWorld::Impl::Build() {
-  // A slope of angle a (uphill along +x) is the flat ground with gravity tilted by a about y.
-  const double slope = physics.slope_deg * M_PI / 180.0;
-  world.setGravity(btVector3(btScalar(-physics.gravity_mps2 * std::sin(slope)), 0,
-                             btScalar(-physics.gravity_mps2 * std::cos(slope))));
+  const Eigen::Vector3d gravity = sim::GravityVector(physics);  // a slope tilts it
+  world.setGravity(btVector3(btScalar(gravity.x()), btScalar(gravity.y()), btScalar(gravity.z())));
   auto& info = world.getSolverInfo();
   info.m_numIterations = physics.solver_iterations;
   // Without two friction directions, friction on flat ground acts along one world axis only.

@@ -162,10 +162,8 @@ class MujocoWorld : public sim::Engine {
       qpos_[i] = m_->jnt_qposadr[j];
       dof_[i] = m_->jnt_dofadr[j];
     }
-    const double slope = physics.slope_deg * std::numbers::pi / 180.0;
-    m_->opt.gravity[0] = -physics.gravity_mps2 * std::sin(slope);
-    m_->opt.gravity[1] = 0.0;
-    m_->opt.gravity[2] = -physics.gravity_mps2 * std::cos(slope);
+    const Eigen::Vector3d gravity = sim::GravityVector(physics);  // a slope tilts it
+    for (int k = 0; k < 3; ++k) m_->opt.gravity[k] = gravity[k];
     for (int g = 0; g < m_->ngeom; ++g) {
       m_->geom_friction[3 * g] = physics.foot_friction;
     }

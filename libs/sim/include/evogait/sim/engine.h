@@ -85,6 +85,10 @@ gait::LegTargets PerLegJoint(const SimModel& model, F of) {
   return out;
 }
 
+// The world's gravity vector (m/s^2): a slope of angle a (uphill along +x) is the flat ground
+// with gravity tilted by a about y. Every engine and every sensor model uses this one.
+Eigen::Vector3d GravityVector(const PhysicsOptions& physics);
+
 // Height of the torso frame that puts the lowest sole corner on the ground, for the torso
 // upright at the origin and these joint angles (one per body; the base's entry is ignored).
 double PlacementHeight(const SimModel& model, const std::vector<double>& joint_angles_rad);
